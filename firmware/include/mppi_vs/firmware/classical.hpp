@@ -1,0 +1,183 @@
+// The classical visual-servoing laws of Section II: C-IBVS with the four
+// interaction-matrix cases, C-3DVS and C-PBVS. Each takes a measured feature
+// frame and returns the camera twist (v [m/s], w [rad/s], camera frame) and a
+// status; on any status but kOk the twist is zero.
+#pragma once
+
+#include "mppi_vs/firmware/depth_estimator.hpp"
+#include "mppi_vs/firmware/feature_frame.hpp"
+#include "mppi_vs/firmware/saturation.hpp"
+#include "mppi_vs/model/interaction.hpp"
+#include "mppi_vs/model/pinv.hpp"
+
+namespace mppi_vs {
+
+/// How the IBVS interaction matrix L_hat is built (Section II-A).
+enum class InteractionCase : std::uint8_t {
+  kCurrent = 0,             ///< CASE #0: L(s_t, Z_hat_t), depths propagated
+  kCurrentDesiredDepth = 1, ///< CASE #1: L(s_t, Z*)
+  kDesired = 2,             ///< CASE #2: L(s*, Z*), constant
+  kMean = 3,                ///< CASE #3: (CASE #0 + CASE #2) / 2
+};
+
+template <class T>
+struct ClassicalParams {
+  T lambda = T(0.5);  ///< gain lambda_s [1/s]
+  T dt = T(0.02);     ///< control period [s]
+  T v_max = T(0.2);   ///< twist bounds applied by scaling [m/s]
+  T w_max = T(0.7);   ///< [rad/s]
+  InteractionCase l_case = InteractionCase::kCurrent;  ///< IBVS only
+  CameraIntrinsics<T> cam_hat;  ///< the controller's estimate of the intrinsics (IBVS only)
+};
+
+template <class T>
+inline Status validate_params(const ClassicalParams<T>& p) {
+  if (!(p.lambda > T(0)) || !(p.dt > T(0)) || !(p.v_max > T(0)) || !(p.w_max > T(0)))
+    return Status::kInvalidParameter;
+  if (!(p.cam_hat.fu > T(0)) || !(p.cam_hat.fv > T(0))) return Status::kInvalidParameter;
+  if (static_cast<int>(p.l_case) > 3) return Status::kInvalidParameter;
+  return Status::kOk;
+}
+
+/// Stacked IBVS interaction matrix of the four points (8 x 6).
+template <class T>
+inline Mat<T, 2 * kNumPoints, 6> stacked_interaction_pixel(const std::array<Vec2<T>, kNumPoints>& uv,
+                                                          const std::array<T, kNumPoints>& Z,
+                                                          const CameraIntrinsics<T>& cam) {
+  Mat<T, 2 * kNumPoints, 6> L;
+  for (int i = 0; i < kNumPoints; ++i) L.template middleRows<2>(2 * i) = interaction_point_pixel(uv[i], Z[i], cam);
+  return L;
+}
+
+/// Common shape of the three laws: reset() with the first frame, then step().
+template <class T>
+class ClassicalLawBase {
+ public:
+  Status configure(const ClassicalParams<T>& params, const VisualTarget<T>& target) {
+    params_ = params;
+    target_ = target;
+    configured_ = validate_params(params) == Status::kOk;
+    initialized_ = false;
+    return configured_ ? Status::kOk : Status::kInvalidParameter;
+  }
+  const ClassicalParams<T>& params() const { return params_; }
+
+  /// Starts servoing from the first frame (all points visible).
+  Status reset(const FeatureFrame<T>& first) {
+    const Status s = validate_frame(first);
+    if (s != Status::kOk) return s;
+    initialized_ = configured_;
+    return configured_ ? Status::kOk : Status::kInvalidParameter;
+  }
+  /// The twist the robot executed over the last period (odometry); only the
+  /// laws with an internal model use it.
+  void observe_applied_twist(const Vec6<T>&) {}
+
+ protected:
+  // Checks the frame and the state; on failure zeroes v_c.
+  Status check(const FeatureFrame<T>& frame, Vec6<T>& v_c) const {
+    v_c.setZero();
+    if (!configured_) return Status::kInvalidParameter;
+    if (!initialized_) return Status::kNotInitialized;
+    return validate_frame(frame);
+  }
+  // v_c = -lambda pinv(L) e, then the bounds; zero if L lost rank.
+  template <int N>
+  Status pinv_law(const Mat<T, N, 6>& L, const Vec<T, N>& e, Vec6<T>& v_c) const {
+    Mat<T, 6, N> L_pinv;
+    if (pseudo_inverse(L, L_pinv).rank < 6) {
+      v_c.setZero();
+      return Status::kSingular;
+    }
+    v_c = saturate_twist_scaled<T>(-params_.lambda * (L_pinv * e), params_.v_max, params_.w_max);
+    return Status::kOk;
+  }
+
+  ClassicalParams<T> params_;
+  VisualTarget<T> target_;
+  bool configured_ = false;
+  bool initialized_ = false;
+};
+
+/// C-IBVS (eq. 6): v_c = -lambda pinv(L_hat) (s - s*), s in pixels.
+template <class T>
+class ClassicalIbvs : public ClassicalLawBase<T> {
+ public:
+  /// Starts servoing; the depths known at start come from first.cP.
+  Status reset(const FeatureFrame<T>& first) {
+    const Status s = ClassicalLawBase<T>::reset(first);
+    if (s == Status::kOk) {
+      depth_.reset(first.cP);
+      last_uv_ = first.uv;
+    }
+    return s;
+  }
+
+  /// Propagates the depth estimate (CASE #0, #3) with the executed twist, so
+  /// that a robot stopped on a joint limit does not drift the estimate.
+  void observe_applied_twist(const Vec6<T>& v_applied) {
+    if (this->initialized_) depth_.propagate(v_applied, last_uv_, this->params_.cam_hat, this->params_.dt);
+  }
+
+  Status step(const FeatureFrame<T>& frame, Vec6<T>& v_c) {
+    const Status s = this->check(frame, v_c);
+    if (s != Status::kOk) return s;
+    const ClassicalParams<T>& p = this->params_;
+    std::array<T, kNumPoints> Z_star;
+    for (int i = 0; i < kNumPoints; ++i) Z_star[i] = this->target_.cP[i](2);
+    Mat<T, 2 * kNumPoints, 6> L;
+    switch (p.l_case) {
+      case InteractionCase::kCurrent: L = stacked_interaction_pixel(frame.uv, depth_.Z, p.cam_hat); break;
+      case InteractionCase::kCurrentDesiredDepth: L = stacked_interaction_pixel(frame.uv, Z_star, p.cam_hat); break;
+      case InteractionCase::kDesired: L = stacked_interaction_pixel(this->target_.uv, Z_star, p.cam_hat); break;
+      default:
+        L = T(0.5) * (stacked_interaction_pixel(frame.uv, depth_.Z, p.cam_hat) +
+                      stacked_interaction_pixel(this->target_.uv, Z_star, p.cam_hat));
+    }
+    Vec<T, 2 * kNumPoints> e;
+    for (int i = 0; i < kNumPoints; ++i) e.template segment<2>(2 * i) = frame.uv[i] - this->target_.uv[i];
+    last_uv_ = frame.uv;
+    return this->pinv_law(L, e, v_c);
+  }
+
+  const DepthEstimator<T>& depth() const { return depth_; }
+
+ private:
+  DepthEstimator<T> depth_;
+  std::array<Vec2<T>, kNumPoints> last_uv_{};
+};
+
+/// C-3DVS (eq. 7): the same law on the 3D points in the camera frame.
+template <class T>
+class Classical3dvs : public ClassicalLawBase<T> {
+ public:
+  Status step(const FeatureFrame<T>& frame, Vec6<T>& v_c) {
+    const Status s = this->check(frame, v_c);
+    if (s != Status::kOk) return s;
+    Mat<T, 3 * kNumPoints, 6> L;
+    Vec<T, 3 * kNumPoints> e;
+    for (int i = 0; i < kNumPoints; ++i) {
+      L.template middleRows<3>(3 * i) = interaction_point_3d(frame.cP[i]);
+      e.template segment<3>(3 * i) = frame.cP[i] - this->target_.cP[i];
+    }
+    return this->pinv_law(L, e, v_c);
+  }
+};
+
+/// C-PBVS (eq. 10): v = -lambda c*R_c^T c*t_c, w = -lambda theta-u.
+template <class T>
+class ClassicalPbvs : public ClassicalLawBase<T> {
+ public:
+  Status step(const FeatureFrame<T>& frame, Vec6<T>& v_c) {
+    const Status s = this->check(frame, v_c);
+    if (s != Status::kOk) return s;
+    const Pose<T> cdMc = this->target_.cdMo * frame.cMo.inverse();
+    Vec6<T> v;
+    v.template head<3>() = -this->params_.lambda * (cdMc.R.transpose() * cdMc.t);
+    v.template tail<3>() = -this->params_.lambda * thetau_from_rotation(cdMc.R);
+    v_c = saturate_twist_scaled<T>(v, this->params_.v_max, this->params_.w_max);
+    return Status::kOk;
+  }
+};
+
+}  // namespace mppi_vs

@@ -1,0 +1,61 @@
+// What the feature sensor hands the controller once per control period, and
+// the servoing target the controller is given at start.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "mppi_vs/firmware/status.hpp"
+#include "mppi_vs/model/camera.hpp"
+#include "mppi_vs/model/scene.hpp"
+
+namespace mppi_vs {
+
+/// One measurement of the four points.
+template <class T>
+struct FeatureFrame {
+  std::uint32_t sequence = 0;          ///< frame counter of the sensor
+  std::uint32_t visible_mask = 0xFu;   ///< bit i set: point i is tracked
+  std::array<Vec2<T>, kNumPoints> uv;  ///< pixel coordinates (u, v) [px]
+  std::array<Vec3<T>, kNumPoints> cP;  ///< the points in the camera frame [m]
+  Pose<T> cMo;                         ///< object pose in the camera frame
+
+  static constexpr std::uint32_t kAllVisible = (1u << kNumPoints) - 1u;
+};
+
+/// Checks that a frame can be used: all points tracked, every value finite,
+/// depths positive.
+template <class T>
+inline Status validate_frame(const FeatureFrame<T>& f) {
+  if ((f.visible_mask & FeatureFrame<T>::kAllVisible) != FeatureFrame<T>::kAllVisible) return Status::kFeatureLost;
+  for (int i = 0; i < kNumPoints; ++i) {
+    if (!all_finite(f.uv[i]) || !all_finite(f.cP[i])) return Status::kNonFiniteInput;
+    if (!(f.cP[i](2) > T(0))) return Status::kInvalidDepth;
+  }
+  if (!all_finite(f.cMo.R) || !all_finite(f.cMo.t)) return Status::kNonFiniteInput;
+  return Status::kOk;
+}
+
+/// The desired features s*, in the three representations the schemes use.
+template <class T>
+struct VisualTarget {
+  std::array<Vec2<T>, kNumPoints> uv;  ///< desired pixels s* [px] (taught image)
+  std::array<Vec3<T>, kNumPoints> cP;  ///< desired points in the camera frame [m]
+  Pose<T> cdMo;                        ///< desired object pose in the camera frame
+};
+
+/// Target seen from the desired camera pose oMcd through the camera cam
+/// ("teach by showing": s* is what the real camera images there).
+template <class T>
+inline VisualTarget<T> make_target(const Pose<T>& oMcd, const ObjectPoints<T>& oP,
+                                   const CameraIntrinsics<T>& cam) {
+  VisualTarget<T> target;
+  target.cdMo = oMcd.inverse();
+  for (int i = 0; i < kNumPoints; ++i) {
+    target.cP[i] = target.cdMo.apply(oP[i]);
+    target.uv[i] = cam.project(target.cP[i]);
+  }
+  return target;
+}
+
+}  // namespace mppi_vs

@@ -1,0 +1,6 @@
+# model/: pure geometry and kinematics. No clock, no RNG, no I/O.
+# Header-only and templated on the scalar; the firmware library instantiates it
+# for float under the firmware flags, the tests for double.
+add_library(mppi_vs_model INTERFACE)
+target_include_directories(mppi_vs_model INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(mppi_vs_model INTERFACE Eigen3::Eigen mppi_vs_determinism)

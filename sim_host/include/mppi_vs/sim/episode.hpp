@@ -1,0 +1,76 @@
+// One visual-servoing episode in the simulated world, scored with the
+// paper's metrics (Section IV-A, shared/reference/paper-protocol.md).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mppi_vs/firmware/classical.hpp"
+#include "mppi_vs/sim/camera_sim.hpp"
+#include "mppi_vs/sim/robot_sim.hpp"
+
+namespace mppi_vs::sim {
+
+enum class Scheme { kClassicalIbvs, kClassical3dvs, kClassicalPbvs };
+
+/// Parses "c-ibvs", "c-3dvs", "c-pbvs"; nullopt otherwise.
+std::optional<Scheme> parse_scheme(const std::string& name);
+const char* scheme_name(Scheme s);
+
+/// Relative errors of the controller's camera model (Tests 15-17).
+struct CalibrationError {
+  double df = 0.0, drho_u = 0.0, drho_v = 0.0, du0 = 0.0, dv0 = 0.0;
+};
+
+struct TaskSpec {
+  Scheme scheme = Scheme::kClassicalIbvs;
+  InteractionCase l_case = InteractionCase::kCurrent;
+  double lambda = 0.5;  ///< gain of the classical laws [1/s]
+  Pose<double> oMc_init;
+  Pose<double> oMc_desired;
+  double duration_s = 60.0;
+  double dt = 0.02;  ///< control period [s]
+  SensorNoise noise;
+  CalibrationError calibration;
+  std::uint64_t seed = 1;
+  RobotSimParams robot;
+};
+
+/// One control period of the trajectory.
+struct TrajectorySample {
+  double t = 0.0;                ///< [s]
+  afma6::Joints<double> q;       ///< joints after the step
+  Vec6<double> v_c;              ///< commanded twist (camera frame)
+  Pose<double> oMc;              ///< camera pose before the step
+  std::array<Vec2<double>, kNumPoints> uv;  ///< true pixels before the step
+  double feature_error = 0.0;    ///< the convergence metric (px or m)
+  Status status = Status::kOk;
+  bool joint_limit_stop = false;
+};
+
+struct EpisodeResult {
+  bool converged = false;                     ///< the convergence rule held at some step
+  std::optional<double> convergence_time_s;   ///< first time it held
+  bool r_lm = false;  ///< final pose not within the MSE thresholds (local minimum)
+  bool p_out = false; ///< a point left the image (the robot stopped)
+  bool r_jl = false;  ///< a joint-limit stop occurred
+  bool success = false;
+  double final_translation_error_m = 0.0;
+  double final_rotation_error_deg = 0.0;
+  double final_feature_error = 0.0;
+  int steps = 0;
+};
+
+/// Convergence rule: |e| < 0.6 px on the 8 pixel errors (IBVS), |e| < 3 mm on
+/// the 12 point errors (3DVS) or on c*t_c (PBVS).
+double convergence_threshold(Scheme s);
+
+/// Runs the episode; appends one sample per period to trajectory if given.
+/// Returns nullopt (and says why in error) if the task cannot start: the
+/// initial pose is out of the robot's reach or a point is outside the image.
+std::optional<EpisodeResult> run_episode(const TaskSpec& spec, std::vector<TrajectorySample>* trajectory,
+                                         std::string* error);
+
+}  // namespace mppi_vs::sim
