@@ -216,9 +216,13 @@ inline T cos(T x) {
   }
 }
 
-/// atan2(y, x) in (-pi, pi]; atan2(0, 0) = 0.
+/// atan2(y, x) in (-pi, pi]; atan2(0, 0) = 0. The float version computes in
+/// double (off the hot paths; the half-angle steps cost float accuracy).
 template <class T>
 inline T atan2(T y, T x) {
+  if constexpr (std::is_same_v<T, float>) {
+    return static_cast<float>(atan2<double>(static_cast<double>(y), static_cast<double>(x)));
+  }
   if (is_nan(x) || is_nan(y)) return std::numeric_limits<T>::quiet_NaN();
   const T kPi = T(3.14159265358979323846);
   const T kPio2 = T(1.57079632679489661923);

@@ -1,0 +1,26 @@
+# End-to-end checks of the mppi_vs_sim command line.
+set(sim $<TARGET_FILE:mppi_vs_sim_exe>)
+set(task113 --init 0.44 -0.23 -1.35 10.95 -20.48 -50.15)
+
+add_test(NAME cli.help COMMAND ${sim} --help)
+set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "--summary-json")
+
+add_test(NAME cli.task113_cibvs_converges COMMAND ${sim} --scheme c-ibvs --case 0 --lambda 0.5 ${task113}
+                                                  --summary-json -)
+set_tests_properties(cli.task113_cibvs_converges PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"converged\":true.*\"r_jl\":0.*\"success\":true")
+
+add_test(NAME cli.task45_cibvs_joint_limit COMMAND ${sim} --scheme c-ibvs
+                                                   --init 0.115 -0.197 -1.311 1.67 -19.58 -109.34)
+set_tests_properties(cli.task45_cibvs_joint_limit PROPERTIES PASS_REGULAR_EXPRESSION "\"r_jl\":1")
+
+# Bad arguments: a message and exit code 2.
+foreach(bad "--scheme;nope;${task113}" "--scheme;c-ibvs" "--scheme;c-ibvs;--init;1;2" "--scheme;c-ibvs;--lambda;-1;${task113}"
+            "--scheme;c-ibvs;--case;7;${task113}" "--bogus" "--scheme;c-ibvs;--init;0;0;5;0;0;0")
+  string(MAKE_C_IDENTIFIER "${bad}" id)
+  add_test(NAME cli.bad_args_${id} COMMAND sh -c "\"$0\" \"$@\" 2>&1; test $? -eq 2" ${sim} ${bad})
+endforeach()
+
+add_test(NAME cli.trajectory_csv COMMAND sh -c
+  "\"$0\" --scheme c-pbvs --duration 1 --init 0.44 -0.23 -1.35 10.95 -20.48 -50.15 --trajectory \"$1\" >/dev/null && test $(wc -l < \"$1\") -eq 51 && head -1 \"$1\" | grep -q '^t,q0'"
+  ${sim} ${CMAKE_CURRENT_BINARY_DIR}/traj.csv)
