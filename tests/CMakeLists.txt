@@ -13,6 +13,7 @@ mppi_vs_add_test(test_model
 target_link_libraries(test_model PRIVATE mppi_vs_model)
 
 mppi_vs_add_test(test_firmware firmware/test_classical.cpp firmware/test_no_alloc.cpp firmware/alloc_counter.cpp)
+target_link_libraries(test_firmware PRIVATE mppi_vs_platform)
 target_link_libraries(test_firmware PRIVATE mppi_vs_firmware)
 
 if(MPPI_VS_BUILD_SIM)

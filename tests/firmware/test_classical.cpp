@@ -1,1 +1,155 @@
+// The classical laws: near the goal every law commands -lambda times the
+// displacement (the first-order closed form), C-PBVS matches its closed form
+// everywhere, the bounds hold, bad input gets its status and zero velocity.
 #include <gtest/gtest.h>
+
+#include <limits>
+
+#include "mppi_vs/firmware/classical.hpp"
+#include "test_support.hpp"
+
+using namespace mppi_vs;
+
+namespace {
+const Pose<double> kGoal = paper_desired_pose_1<double>();
+
+template <class Law>
+Law make_law(InteractionCase c = InteractionCase::kCurrent, float lambda = 0.5f) {
+  ClassicalParams<float> p;
+  p.lambda = lambda;
+  p.l_case = c;
+  p.v_max = p.w_max = 1e3f;  // no saturation unless a test asks for it
+  Law law;
+  EXPECT_EQ(law.configure(p, test::target_at(kGoal)), Status::kOk);
+  return law;
+}
+
+// Camera displaced from the goal by the small twist delta (camera frame):
+// the features move by L delta, so pinv(L) e = delta and v = -lambda delta.
+template <class Law>
+void expect_first_order_law(Law law, double tol) {
+  Vec6<double> delta;
+  delta << 0.004, -0.003, 0.005, 0.002, -0.003, 0.004;
+  const FeatureFrame<float> f = test::frame_at(kGoal * se3_exp(delta, 1.0));
+  ASSERT_EQ(law.reset(f), Status::kOk);
+  Vec6<float> v;
+  ASSERT_EQ(law.step(f, v), Status::kOk);
+  const Vec6<double> want = -0.5 * delta;
+  EXPECT_LT((v.cast<double>() - want).norm(), tol * want.norm()) << v.transpose();
+}
+}  // namespace
+
+TEST(ClassicalIbvs, FirstOrderLawInEveryCase) {
+  for (int c = 0; c < 4; ++c) expect_first_order_law(make_law<ClassicalIbvs<float>>(static_cast<InteractionCase>(c)), 0.03);
+}
+
+TEST(Classical3dvs, FirstOrderLaw) { expect_first_order_law(make_law<Classical3dvs<float>>(), 0.03); }
+
+TEST(ClassicalPbvs, FirstOrderLaw) { expect_first_order_law(make_law<ClassicalPbvs<float>>(), 0.03); }
+
+TEST(ClassicalPbvs, ClosedFormAwayFromGoal) {
+  const Pose<double> oMc = pose_from_paper(0.44, -0.23, -1.35, 10.95, -20.48, -50.15);
+  auto law = make_law<ClassicalPbvs<float>>();
+  const auto f = test::frame_at(oMc);
+  ASSERT_EQ(law.reset(f), Status::kOk);
+  Vec6<float> v;
+  ASSERT_EQ(law.step(f, v), Status::kOk);
+  // c*Mc = c*Mo oMc: v = -lambda c*R_c^T c*t_c, w = -lambda theta-u(c*R_c).
+  const Pose<double> cdMc = kGoal.inverse() * oMc;
+  Vec6<double> want;
+  want << -0.5 * (cdMc.R.transpose() * cdMc.t), -0.5 * thetau_from_rotation(cdMc.R);
+  EXPECT_LT((v.cast<double>() - want).norm(), 1e-5);
+}
+
+TEST(Classical, ZeroAtTheGoal) {
+  const auto f = test::frame_at(kGoal);
+  Vec6<float> v;
+  auto ibvs = make_law<ClassicalIbvs<float>>();
+  ASSERT_EQ(ibvs.reset(f), Status::kOk);
+  ASSERT_EQ(ibvs.step(f, v), Status::kOk);
+  EXPECT_LT(v.norm(), 1e-5f);
+}
+
+TEST(Classical, SaturationScalesTheWholeTwist) {
+  ClassicalParams<float> p;
+  p.v_max = 0.2f;
+  p.w_max = 0.7f;
+  p.lambda = 50.0f;  // far beyond the bounds
+  ClassicalPbvs<float> law;
+  ASSERT_EQ(law.configure(p, test::target_at(kGoal)), Status::kOk);
+  const auto f = test::frame_at(pose_from_paper(0.3, -0.2, -1.2, 10.0, -20.0, -50.0));
+  ASSERT_EQ(law.reset(f), Status::kOk);
+  Vec6<float> v;
+  ASSERT_EQ(law.step(f, v), Status::kOk);
+  for (int i = 0; i < 3; ++i) EXPECT_LE(std::abs(v(i)), 0.2f + 1e-6f);
+  for (int i = 3; i < 6; ++i) EXPECT_LE(std::abs(v(i)), 0.7f + 1e-6f);
+  EXPECT_NEAR(v.cwiseAbs().head<3>().maxCoeff() / 0.2f > v.cwiseAbs().tail<3>().maxCoeff() / 0.7f
+                  ? v.cwiseAbs().head<3>().maxCoeff() / 0.2f
+                  : v.cwiseAbs().tail<3>().maxCoeff() / 0.7f,
+              1.0f, 1e-5f);  // one bound is met exactly: scaled, not clipped
+}
+
+TEST(Classical, BadInputGivesStatusAndZeroVelocity) {
+  const auto good = test::frame_at(pose_from_paper(0.1, 0.0, -1.0, 0.0, 0.0, 20.0));
+  auto law = make_law<ClassicalIbvs<float>>();
+  Vec6<float> v = Vec6<float>::Constant(7.0f);
+  EXPECT_EQ(law.step(good, v), Status::kNotInitialized);
+  EXPECT_EQ(v.norm(), 0.0f);
+  ASSERT_EQ(law.reset(good), Status::kOk);
+  struct Case {
+    const char* name;
+    void (*spoil)(FeatureFrame<float>&);
+    Status want;
+  };
+  const Case cases[] = {
+      {"nan pixel", [](FeatureFrame<float>& f) { f.uv[1](0) = std::numeric_limits<float>::quiet_NaN(); },
+       Status::kNonFiniteInput},
+      {"inf point", [](FeatureFrame<float>& f) { f.cP[2](1) = std::numeric_limits<float>::infinity(); },
+       Status::kNonFiniteInput},
+      {"negative depth", [](FeatureFrame<float>& f) { f.cP[0](2) = -0.5f; }, Status::kInvalidDepth},
+      {"lost point", [](FeatureFrame<float>& f) { f.visible_mask = 0x7u; }, Status::kFeatureLost},
+  };
+  for (const Case& c : cases) {
+    FeatureFrame<float> bad = good;
+    c.spoil(bad);
+    v.setConstant(7.0f);
+    EXPECT_EQ(law.step(bad, v), c.want) << c.name;
+    EXPECT_EQ(v.norm(), 0.0f) << c.name;
+  }
+  EXPECT_EQ(law.step(good, v), Status::kOk);  // recovers
+  EXPECT_GT(v.norm(), 0.0f);
+}
+
+TEST(Classical, InvalidParametersAreRejected) {
+  ClassicalParams<float> p;
+  p.lambda = 0.0f;
+  ClassicalIbvs<float> law;
+  EXPECT_EQ(law.configure(p, test::target_at(kGoal)), Status::kInvalidParameter);
+  Vec6<float> v;
+  EXPECT_EQ(law.step(test::frame_at(kGoal), v), Status::kInvalidParameter);
+  p.lambda = 0.5f;
+  p.cam_hat.fu = -1.0f;
+  EXPECT_EQ(law.configure(p, test::target_at(kGoal)), Status::kInvalidParameter);
+}
+
+TEST(DepthEstimator, PropagationMatchesTrueMotionToSecondOrder) {
+  // Move the camera with a twist for dt; the estimate's error is O(dt^2).
+  const Pose<double> oMc = pose_from_paper(0.1, -0.1, -1.0, 5.0, -10.0, 30.0);
+  Vec6<double> xi;
+  xi << 0.05, -0.03, 0.1, 0.1, -0.2, 0.3;
+  const auto f0 = test::frame_at(oMc);
+  for (double dt : {0.02, 0.01}) {
+    DepthEstimator<double> est;
+    std::array<Vec3<double>, kNumPoints> cP;
+    std::array<Vec2<double>, kNumPoints> uv;
+    for (std::size_t i = 0; i < kNumPoints; ++i) {
+      cP[i] = f0.cP[i].cast<double>();
+      uv[i] = f0.uv[i].cast<double>();
+    }
+    est.reset(cP);
+    est.propagate(xi, uv, CameraIntrinsics<double>::paper(), dt);
+    const auto f1 = test::frame_at(oMc * se3_exp(xi, dt));
+    for (std::size_t i = 0; i < kNumPoints; ++i)
+      EXPECT_NEAR(est.Z[i], f1.cP[i](2), 2.0 * dt * dt + 2e-6) << dt;  // float truth: 1e-6 m
+  }
+}

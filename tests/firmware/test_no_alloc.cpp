@@ -1,1 +1,69 @@
+// The firmware allocates nothing during a control step.
 #include <gtest/gtest.h>
+
+#include "alloc_counter.hpp"
+#include "mppi_vs/firmware/classical.hpp"
+#include "mppi_vs/firmware/control_loop.hpp"
+#include "mppi_vs/platform/ports.hpp"
+#include "test_support.hpp"
+
+using namespace mppi_vs;
+
+namespace {
+struct FakeClock {
+  std::uint64_t t = 0;
+  std::uint64_t now_ns() { return t += 1000; }
+};
+
+template <class Law>
+void expect_no_allocation_in_steps(InteractionCase c) {
+  ClassicalParams<float> p;
+  p.l_case = c;
+  Law law;
+  ASSERT_EQ(law.configure(p, test::target_at(paper_desired_pose_1<double>())), Status::kOk);
+  const auto f = test::frame_at(pose_from_paper(0.44, -0.23, -1.35, 10.95, -20.48, -50.15));
+  ASSERT_EQ(law.reset(f), Status::kOk);
+  Vec6<float> v;
+  const std::size_t before = test::allocation_count();
+  for (int k = 0; k < 50; ++k) {
+    ASSERT_EQ(law.step(f, v), Status::kOk);
+    law.observe_applied_twist(v);
+  }
+  EXPECT_EQ(test::allocation_count() - before, 0u);
+}
+}  // namespace
+
+TEST(NoAllocation, CounterSeesAllocations) {
+  const std::size_t before = test::allocation_count();
+  // Through a volatile function pointer, so the compiler cannot elide it.
+  void* (*volatile allocate)(std::size_t) = &::operator new;
+  void (*volatile release)(void*) = &::operator delete;
+  release(allocate(16));
+  EXPECT_EQ(test::allocation_count() - before, 1u);  // the counter itself works
+}
+
+TEST(NoAllocation, ClassicalControlSteps) {
+  for (int c = 0; c < 4; ++c) expect_no_allocation_in_steps<ClassicalIbvs<float>>(static_cast<InteractionCase>(c));
+  expect_no_allocation_in_steps<Classical3dvs<float>>(InteractionCase::kCurrent);
+  expect_no_allocation_in_steps<ClassicalPbvs<float>>(InteractionCase::kCurrent);
+}
+
+TEST(NoAllocation, ControlLoopTick) {
+  ClassicalIbvs<float> law;
+  ASSERT_EQ(law.configure({}, test::target_at(paper_desired_pose_1<double>())), Status::kOk);
+  FakeClock clock;
+  platform::MailboxFeatureSensor<float> sensor;
+  platform::LatchVelocityActuator<float> actuator;
+  ControlLoop<float, ClassicalIbvs<float>, FakeClock, platform::MailboxFeatureSensor<float>,
+              platform::LatchVelocityActuator<float>>
+      loop(law, clock, sensor, actuator);
+  const auto f = test::frame_at(pose_from_paper(0.44, -0.23, -1.35, 10.95, -20.48, -50.15));
+  const std::size_t before = test::allocation_count();
+  for (int k = 0; k < 20; ++k) {
+    sensor.post(f);
+    ASSERT_EQ(loop.tick().status, Status::kOk);
+  }
+  EXPECT_EQ(loop.tick().status, Status::kFeatureLost);  // no new frame: safe stop
+  EXPECT_EQ(actuator.last().norm(), 0.0f);
+  EXPECT_EQ(test::allocation_count() - before, 0u);
+}

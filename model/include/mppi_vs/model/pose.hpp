@@ -109,8 +109,8 @@ inline Pose<T> se3_exp(const Vec6<T>& twist, T dt) {
 /// Interaction matrix of theta-u: d(theta u)/dt = L_thetau w, with w the
 /// angular velocity [rad/s] of the moving frame expressed in that frame, for
 /// theta-u of aRb with b moving: L = I + theta/2 [u]x + (1 - sinc(theta) /
-/// sinc^2(theta/2)) [u]x^2. The paper prints -theta/2, which holds for w
-/// expressed in the fixed frame a; the sign here is the one a finite
+/// sinc^2(theta/2)) [u]x^2. The paper prints -theta/2, the form for w
+/// expressed in the other frame; the sign here is the one a finite
 /// difference of aRb exp([w t]x) confirms (tests/model/test_pose.cpp).
 /// Either way L_thetau (theta u) = theta u, so C-PBVS is unaffected.
 template <class T>
