@@ -1,0 +1,4 @@
+find_package(benchmark REQUIRED)
+
+add_executable(bench_classical firmware/bench_classical.cpp)
+target_link_libraries(bench_classical PRIVATE mppi_vs_firmware mppi_vs_warnings benchmark::benchmark_main)
