@@ -18,6 +18,6 @@ template Pose<float> se3_exp<float>(const Vec6<float>&, float);
 template Mat6<float> interaction_pbvs<float>(const Pose<float>&);
 template Mat6<float> afma6::eJe<float>(const afma6::Joints<float>&);
 template afma6::IkResult<float> afma6::inverse_kinematics<float>(const Pose<float>&, const afma6::Joints<float>&,
-                                                                const afma6::JointLimits<float>&);
+                                                                 const afma6::JointLimits<float>&);
 
 }  // namespace mppi_vs

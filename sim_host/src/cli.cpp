@@ -134,9 +134,12 @@ CliParse parse_cli(int argc, char** argv, CliOptions& opt, std::string& err) {
       ++i;
     } else if (a == "--joint-limits") {
       const std::string v = next ? next : "";
-      if (v == "legacy") opt.spec.robot.limits = afma6::JointLimits<double>::legacy();
-      else if (v == "visp37") opt.spec.robot.limits = afma6::JointLimits<double>::visp37();
-      else return err = "--joint-limits expects legacy or visp37", CliParse::kError;
+      if (v == "legacy")
+        opt.spec.robot.limits = afma6::JointLimits<double>::legacy();
+      else if (v == "visp37")
+        opt.spec.robot.limits = afma6::JointLimits<double>::visp37();
+      else
+        return err = "--joint-limits expects legacy or visp37", CliParse::kError;
       ++i;
     } else if (a == "--trajectory" || a == "--summary-json") {
       if (!next) return err = a + " expects a file name", CliParse::kError;

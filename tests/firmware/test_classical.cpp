@@ -40,7 +40,8 @@ void expect_first_order_law(Law law, double tol) {
 }  // namespace
 
 TEST(ClassicalIbvs, FirstOrderLawInEveryCase) {
-  for (int c = 0; c < 4; ++c) expect_first_order_law(make_law<ClassicalIbvs<float>>(static_cast<InteractionCase>(c)), 0.03);
+  for (int c = 0; c < 4; ++c)
+    expect_first_order_law(make_law<ClassicalIbvs<float>>(static_cast<InteractionCase>(c)), 0.03);
 }
 
 TEST(Classical3dvs, FirstOrderLaw) { expect_first_order_law(make_law<Classical3dvs<float>>(), 0.03); }

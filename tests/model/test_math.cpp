@@ -33,12 +33,18 @@ double worst_ulp(F f, R ref, double lo, double hi, int n) {
 }  // namespace
 
 TEST(DeterministicMath, ExpDouble) {
-  EXPECT_LE(worst_ulp<double>(dm::exp<double>, [](double x) { return std::exp(x); }, -700, 700, 20001), 2.0);
-  EXPECT_LE(worst_ulp<double>(dm::exp<double>, [](double x) { return std::exp(x); }, -1, 1, 20001), 2.0);
+  EXPECT_LE(worst_ulp<double>(
+                dm::exp<double>, [](double x) { return std::exp(x); }, -700, 700, 20001),
+            2.0);
+  EXPECT_LE(worst_ulp<double>(
+                dm::exp<double>, [](double x) { return std::exp(x); }, -1, 1, 20001),
+            2.0);
 }
 
 TEST(DeterministicMath, ExpFloat) {
-  EXPECT_LE(worst_ulp<float>(dm::exp<float>, [](double x) { return std::exp(x); }, -86, 88, 20001), 2.0);
+  EXPECT_LE(worst_ulp<float>(
+                dm::exp<float>, [](double x) { return std::exp(x); }, -86, 88, 20001),
+            2.0);
 }
 
 TEST(DeterministicMath, ExpSpecialValues) {
@@ -50,14 +56,22 @@ TEST(DeterministicMath, ExpSpecialValues) {
 }
 
 TEST(DeterministicMath, LogDouble) {
-  EXPECT_LE(worst_ulp<double>(dm::log<double>, [](double x) { return std::log(x); }, 1e-6, 10, 20001), 2.0);
-  EXPECT_LE(worst_ulp<double>(dm::log<double>, [](double x) { return std::log(x); }, 10, 1e300, 20001), 2.0);
+  EXPECT_LE(worst_ulp<double>(
+                dm::log<double>, [](double x) { return std::log(x); }, 1e-6, 10, 20001),
+            2.0);
+  EXPECT_LE(worst_ulp<double>(
+                dm::log<double>, [](double x) { return std::log(x); }, 10, 1e300, 20001),
+            2.0);
   EXPECT_NEAR(dm::log(4.9e-320), std::log(4.9e-320), 1e-12);  // subnormal input
 }
 
 TEST(DeterministicMath, LogFloat) {
-  EXPECT_LE(worst_ulp<float>(dm::log<float>, [](double x) { return std::log(x); }, 1e-30, 1e30, 20001), 2.0);
-  EXPECT_LE(worst_ulp<float>(dm::log<float>, [](double x) { return std::log(x); }, 0.5, 2.0, 20001), 2.0);
+  EXPECT_LE(worst_ulp<float>(
+                dm::log<float>, [](double x) { return std::log(x); }, 1e-30, 1e30, 20001),
+            2.0);
+  EXPECT_LE(worst_ulp<float>(
+                dm::log<float>, [](double x) { return std::log(x); }, 0.5, 2.0, 20001),
+            2.0);
 }
 
 TEST(DeterministicMath, LogSpecialValues) {
@@ -73,8 +87,12 @@ TEST(DeterministicMath, SinCosDouble) {
     ASSERT_NEAR(dm::sin(x), std::sin(x), 2.5e-16) << x;
     ASSERT_NEAR(dm::cos(x), std::cos(x), 2.5e-16) << x;
   }
-  EXPECT_LE(worst_ulp<double>(dm::sin<double>, [](double x) { return std::sin(x); }, -0.78, 0.78, 10001), 2.0);
-  EXPECT_LE(worst_ulp<double>(dm::cos<double>, [](double x) { return std::cos(x); }, -1.5, 1.5, 10001), 2.0);
+  EXPECT_LE(worst_ulp<double>(
+                dm::sin<double>, [](double x) { return std::sin(x); }, -0.78, 0.78, 10001),
+            2.0);
+  EXPECT_LE(worst_ulp<double>(
+                dm::cos<double>, [](double x) { return std::cos(x); }, -1.5, 1.5, 10001),
+            2.0);
   EXPECT_NEAR(dm::sin(1e4), std::sin(1e4), 1e-12);
 }
 

@@ -76,7 +76,8 @@ TEST(ThetaU, InteractionMatchesFiniteDifference) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const double h = 1e-6;
   for (int i = 0; i < 200; ++i) {
-    const Vec3<double> tu = Vec3<double>(u(gen), u(gen), u(gen)).normalized() * (i == 0 ? 1e-9 : 3.0 * std::abs(u(gen)));
+    const Vec3<double> tu =
+        Vec3<double>(u(gen), u(gen), u(gen)).normalized() * (i == 0 ? 1e-9 : 3.0 * std::abs(u(gen)));
     const Vec3<double> w(u(gen), u(gen), u(gen));
     const Mat3<double> R = rotation_from_thetau(tu);
     const Vec3<double> fd = (thetau_from_rotation<double>(R * rotation_from_thetau<double>(w * h)) -

@@ -19,8 +19,8 @@ struct DepthEstimator {
 
   /// Advances the estimate by dt [s] under the twist v_c (camera frame),
   /// with X, Y recovered from the measured pixels uv through cam_hat.
-  void propagate(const Vec6<T>& v_c, const std::array<Vec2<T>, kNumPoints>& uv,
-                 const CameraIntrinsics<T>& cam_hat, T dt) {
+  void propagate(const Vec6<T>& v_c, const std::array<Vec2<T>, kNumPoints>& uv, const CameraIntrinsics<T>& cam_hat,
+                 T dt) {
     for (int i = 0; i < kNumPoints; ++i) {
       const Vec2<T> xy = cam_hat.normalized_from_pixel(uv[i]);
       const T X = xy(0) * Z[i], Y = xy(1) * Z[i];

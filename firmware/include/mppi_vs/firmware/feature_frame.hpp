@@ -47,8 +47,7 @@ struct VisualTarget {
 /// Target seen from the desired camera pose oMcd through the camera cam
 /// ("teach by showing": s* is what the real camera images there).
 template <class T>
-inline VisualTarget<T> make_target(const Pose<T>& oMcd, const ObjectPoints<T>& oP,
-                                   const CameraIntrinsics<T>& cam) {
+inline VisualTarget<T> make_target(const Pose<T>& oMcd, const ObjectPoints<T>& oP, const CameraIntrinsics<T>& cam) {
   VisualTarget<T> target;
   target.cdMo = oMcd.inverse();
   for (int i = 0; i < kNumPoints; ++i) {

@@ -144,7 +144,7 @@ inline Mat6<T> eVc(const Pose<T>& e_M_c) {
 /// Result of the inverse kinematics.
 template <class T>
 struct IkResult {
-  bool ok = false;  ///< a solution inside the limits was found
+  bool ok = false;        ///< a solution inside the limits was found
   int num_solutions = 0;  ///< solutions found before the limit check (0..2)
   Joints<T> q = Joints<T>::Zero();
 };
@@ -153,8 +153,7 @@ struct IkResult {
 /// inside the limits whose wrist joints q3..q5 are nearest q_near. At the
 /// wrist singularity (approach axis vertical) q3 is taken from q_near.
 template <class T>
-inline IkResult<T> inverse_kinematics(const Pose<T>& f_M_e, const Joints<T>& q_near,
-                                      const JointLimits<T>& limits) {
+inline IkResult<T> inverse_kinematics(const Pose<T>& f_M_e, const Joints<T>& q_near, const JointLimits<T>& limits) {
   const Mat3<T>& R = f_M_e.R;
   const T kPiT = kPi<T>;
   T q3_candidates[2];

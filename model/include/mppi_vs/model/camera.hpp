@@ -32,21 +32,13 @@ struct CameraIntrinsics {
   }
 
   /// Pixel (u, v) of normalized image coordinates (x, y) = (X/Z, Y/Z).
-  Vec2<T> pixel_from_normalized(const Vec2<T>& xy) const {
-    return Vec2<T>(fu * xy(0) + u0, fv * xy(1) + v0);
-  }
+  Vec2<T> pixel_from_normalized(const Vec2<T>& xy) const { return Vec2<T>(fu * xy(0) + u0, fv * xy(1) + v0); }
   /// Normalized coordinates of a pixel.
-  Vec2<T> normalized_from_pixel(const Vec2<T>& uv) const {
-    return Vec2<T>((uv(0) - u0) / fu, (uv(1) - v0) / fv);
-  }
+  Vec2<T> normalized_from_pixel(const Vec2<T>& uv) const { return Vec2<T>((uv(0) - u0) / fu, (uv(1) - v0) / fv); }
   /// Pixel of a point in the camera frame [m]; requires Z > 0.
-  Vec2<T> project(const Vec3<T>& cP) const {
-    return pixel_from_normalized(Vec2<T>(cP(0) / cP(2), cP(1) / cP(2)));
-  }
+  Vec2<T> project(const Vec3<T>& cP) const { return pixel_from_normalized(Vec2<T>(cP(0) / cP(2), cP(1) / cP(2))); }
   /// True if the pixel lies in [0, width] x [0, height].
-  bool in_image(const Vec2<T>& uv) const {
-    return uv(0) >= T(0) && uv(0) <= width && uv(1) >= T(0) && uv(1) <= height;
-  }
+  bool in_image(const Vec2<T>& uv) const { return uv(0) >= T(0) && uv(0) <= width && uv(1) >= T(0) && uv(1) <= height; }
 
   template <class U>
   CameraIntrinsics<U> cast() const {

@@ -155,8 +155,7 @@ inline T sin_kernel(T r) {
   const T z = r * r;
   const int terms = kIsDouble<T> ? 9 : 5;  // up to r^19 / r^11
   T p = T(1);
-  for (int n = terms; n >= 1; --n)
-    p = T(1) - p * z / static_cast<T>((2 * n) * (2 * n + 1));
+  for (int n = terms; n >= 1; --n) p = T(1) - p * z / static_cast<T>((2 * n) * (2 * n + 1));
   return r * p;
 }
 template <class T>
@@ -164,8 +163,7 @@ inline T cos_kernel(T r) {
   const T z = r * r;
   const int terms = kIsDouble<T> ? 9 : 6;
   T p = T(1);
-  for (int n = terms; n >= 1; --n)
-    p = T(1) - p * z / static_cast<T>((2 * n - 1) * (2 * n));
+  for (int n = terms; n >= 1; --n) p = T(1) - p * z / static_cast<T>((2 * n - 1) * (2 * n));
   return p;
 }
 
@@ -178,8 +176,7 @@ inline int reduce_pio2(T x, T& r) {
   const int k = round_to_int(x * k2OverPi);
   const T kf = static_cast<T>(k);
   if constexpr (kD) {
-    r = ((x - kf * 1.57079632673412561417e+00) - kf * 6.07710050630396597660e-11) -
-        kf * 2.02226624879595063154e-21;
+    r = ((x - kf * 1.57079632673412561417e+00) - kf * 6.07710050630396597660e-11) - kf * 2.02226624879595063154e-21;
   } else {
     // Four 12-bit parts: k * part is exact for |k| < 4096.
     r = (((x - kf * 1.5703125f) - kf * 4.837512969970703125e-04f) - kf * 7.549533620476723e-08f) -
@@ -230,8 +227,10 @@ inline T atan2(T y, T x) {
   if (ax == T(0) && ay == T(0)) return std::signbit(x) ? (std::signbit(y) ? -kPi : kPi) : y;
   T t;
   if (!is_finite(ax) || !is_finite(ay)) {
-    if (!is_finite(ax) && !is_finite(ay)) t = kPio2 * T(0.5);
-    else t = is_finite(ax) ? kPio2 : T(0);
+    if (!is_finite(ax) && !is_finite(ay))
+      t = kPio2 * T(0.5);
+    else
+      t = is_finite(ax) ? kPio2 : T(0);
   } else {
     const bool swap = ay > ax;
     T a = swap ? ax / ay : ay / ax;  // a in [0, 1]

@@ -40,22 +40,22 @@ struct TaskSpec {
 
 /// One control period of the trajectory.
 struct TrajectorySample {
-  double t = 0.0;                ///< [s]
-  afma6::Joints<double> q;       ///< joints after the step
-  Vec6<double> v_c;              ///< commanded twist (camera frame)
-  Pose<double> oMc;              ///< camera pose before the step
+  double t = 0.0;                           ///< [s]
+  afma6::Joints<double> q;                  ///< joints after the step
+  Vec6<double> v_c;                         ///< commanded twist (camera frame)
+  Pose<double> oMc;                         ///< camera pose before the step
   std::array<Vec2<double>, kNumPoints> uv;  ///< true pixels before the step
-  double feature_error = 0.0;    ///< the convergence metric (px or m)
+  double feature_error = 0.0;               ///< the convergence metric (px or m)
   Status status = Status::kOk;
   bool joint_limit_stop = false;
 };
 
 struct EpisodeResult {
-  bool converged = false;                     ///< the convergence rule held at some step
-  std::optional<double> convergence_time_s;   ///< first time it held
-  bool r_lm = false;  ///< final pose not within the MSE thresholds (local minimum)
-  bool p_out = false; ///< a point left the image (the robot stopped)
-  bool r_jl = false;  ///< a joint-limit stop occurred
+  bool converged = false;                    ///< the convergence rule held at some step
+  std::optional<double> convergence_time_s;  ///< first time it held
+  bool r_lm = false;                         ///< final pose not within the MSE thresholds (local minimum)
+  bool p_out = false;                        ///< a point left the image (the robot stopped)
+  bool r_jl = false;                         ///< a joint-limit stop occurred
   bool success = false;
   double final_translation_error_m = 0.0;
   double final_rotation_error_deg = 0.0;
