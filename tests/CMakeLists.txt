@@ -12,7 +12,8 @@ mppi_vs_add_test(test_model
   model/test_math.cpp model/test_pose.cpp model/test_interaction.cpp model/test_afma6.cpp model/test_pinv.cpp)
 target_link_libraries(test_model PRIVATE mppi_vs_model)
 
-mppi_vs_add_test(test_firmware firmware/test_classical.cpp firmware/test_no_alloc.cpp firmware/alloc_counter.cpp)
+mppi_vs_add_test(test_firmware firmware/test_classical.cpp firmware/test_no_alloc.cpp firmware/alloc_counter.cpp
+  firmware/test_mppi.cpp)
 target_link_libraries(test_firmware PRIVATE mppi_vs_platform)
 target_link_libraries(test_firmware PRIVATE mppi_vs_firmware)
 

@@ -3,11 +3,15 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <functional>
+#include <map>
+
+#include "mppi_vs/sim/controllers.hpp"
 
 namespace mppi_vs::sim {
 
 const char* cli_help() {
-  return R"(Usage: mppi_vs_sim --scheme c-ibvs|c-3dvs|c-pbvs --init tx ty tz tux tuy tuz [options]
+  return R"(Usage: mppi_vs_sim --scheme SCHEME --init tx ty tz tux tuy tuz [options]
 
 Runs one visual-servoing task on the simulated Afma6 gantry (eye-in-hand
 camera, four points) and prints a JSON summary.
@@ -15,23 +19,48 @@ camera, four points) and prints a JSON summary.
 Poses are the camera pose in the object frame, oPc = (t, theta-u), as the paper
 writes them: translation in metres, theta-u in degrees.
 
-  --scheme S          controller: c-ibvs, c-3dvs or c-pbvs (required)
-  --case N            IBVS interaction matrix: 0 current features and
-                      propagated depth, 1 current features and desired depth,
-                      2 desired features and depth, 3 mean of 0 and 2 (default 0)
-  --lambda L          gain of the classical law, > 0 [1/s] (default 0.5)
+Task:
+  --scheme S          c-ibvs, c-3dvs, c-pbvs (classical laws) or
+                      mppi-ibvs, mppi-3dvs, mppi-pbvs (required)
   --init 6 numbers    initial camera pose (required)
   --desired 6 numbers desired camera pose (default oPc1* = 0 0 -0.75 0 0 0);
                       'pc2' selects oPc2* = 0.076 0.202 -0.727 10 -10 -15
   --duration S        simulated time [s] (default 60)
+  --case N            IBVS interaction matrix L_hat: 0 current features and
+                      propagated depth, 1 current features and desired depth,
+                      2 desired features and depth, 3 mean of 0 and 2 (default 0)
+  --lambda L          > 0: gain of a classical law [1/s] (default 0.5), or the
+                      MPPI inverse temperature (default 100 IBVS, 1e-2 3DVS,
+                      1e-3 PBVS)
   --noise             uniform noise +-1 px on the pixels, +-0.5 cm on 3D points
   --calib DF DRU DRV DU0 DV0
                       relative errors of the controller's camera model: focal
                       length, pixel sizes rho_u, rho_v, principal point u0, v0
                       (e.g. 0.3 -0.2 0.2 -0.15 0.15 for the paper's Test 17)
-  --seed N            seed of the sensor noise (default 1)
+  --seed N            seed of the sensor noise and the MPPI streams (default 1)
   --joint-limits legacy|visp37
                       Afma6 joint limits: before ViSP 3.7 (default) or 3.7's
+
+MPPI (defaults: the paper's Table I):
+  --samples K --horizon T
+                      samples and horizon steps, one of the compiled
+                      configurations (default 2000 175; see the error message
+                      of an unsupported pair for the list)
+  --sigma s1 .. s6    variance of the control perturbations
+                      (default 0.02 0.01 0.01 0.02 0.02 0.01)
+  --vmax V --wmax W   bounds |v_i| <= V [m/s], |w_i| <= W [rad/s] of the clamp
+                      g(v) inside the dynamics (default none)
+  --zmax Z            MPPI-IBVS 3D constraint: penalize depths beyond Z [m]
+  --visibility none|eq17|eq18
+                      MPPI-PBVS visibility treatment (default none)
+  --weighting whole|cost-to-go
+                      weights from whole-trajectory costs (default) or from the
+                      cost-to-go of each step
+  --keep-nominal      keep one noise-free sample
+  --threads N         worker threads for the samples, 1..4 (default 1); the
+                      result is bit-identical for any N
+
+Output:
   --trajectory FILE   write one CSV row per control period
   --summary-json FILE write the JSON summary to FILE ('-': stdout, default)
   --help              this text
@@ -64,93 +93,189 @@ bool to_int(const char* s, long& out) {
   return end != s && *end == '\0' && errno == 0;
 }
 
-// Reads n numbers after argv[i]; advances i.
-bool read_numbers(int argc, char** argv, int& i, int n, double* out, std::string& err) {
-  const std::string flag = argv[i];
-  for (int k = 0; k < n; ++k) {
-    if (i + 1 >= argc || !to_double(argv[i + 1], out[k])) {
-      err = flag + " expects " + std::to_string(n) + " number" + (n > 1 ? "s" : "");
-      return false;
-    }
-    ++i;
+// The arguments after a flag; take() consumes them.
+struct Args {
+  int argc;
+  char** argv;
+  int i;
+  const char* peek() const { return i + 1 < argc ? argv[i + 1] : nullptr; }
+  const char* take() { return i + 1 < argc ? argv[++i] : nullptr; }
+  bool numbers(int n, double* out) {
+    for (int k = 0; k < n; ++k)
+      if (!to_double(take(), out[k])) return false;
+    return true;
   }
-  return true;
-}
+  bool positive(double& out) { return to_double(take(), out) && out > 0.0; }
+};
+
+using Handler = std::function<std::string(Args&, CliOptions&)>;  // returns an error or ""
 
 Pose<double> pose_from(const double* p) { return pose_from_paper(p[0], p[1], p[2], p[3], p[4], p[5]); }
+
+std::string pose_flag(Args& a, Pose<double>& pose, const char* flag) {
+  double p[6];
+  if (!a.numbers(6, p)) return std::string(flag) + " expects 6 numbers: tx ty tz [m] tux tuy tuz [deg]";
+  pose = pose_from(p);
+  return "";
+}
+
+std::map<std::string, Handler> task_handlers() {
+  std::map<std::string, Handler> h;
+  h["--scheme"] = [](Args& a, CliOptions& o) -> std::string {
+    const char* v = a.take();
+    const auto s = v ? parse_scheme(v) : std::nullopt;
+    if (!s) return "--scheme expects c-ibvs, c-3dvs, c-pbvs, mppi-ibvs, mppi-3dvs or mppi-pbvs";
+    o.spec.scheme = *s;
+    o.have_scheme = true;
+    return "";
+  };
+  h["--init"] = [](Args& a, CliOptions& o) {
+    o.have_init = true;
+    return pose_flag(a, o.spec.oMc_init, "--init");
+  };
+  h["--desired"] = [](Args& a, CliOptions& o) {
+    if (a.peek() && std::string(a.peek()) == "pc2") {
+      a.take();
+      o.spec.oMc_desired = paper_desired_pose_2<double>();
+      return std::string();
+    }
+    return pose_flag(a, o.spec.oMc_desired, "--desired");
+  };
+  h["--case"] = [](Args& a, CliOptions& o) -> std::string {
+    long n = 0;
+    if (!to_int(a.take(), n) || n < 0 || n > 3) return "--case expects 0, 1, 2 or 3";
+    o.spec.l_case = static_cast<InteractionCase>(n);
+    return "";
+  };
+  h["--lambda"] = [](Args& a, CliOptions& o) -> std::string {
+    double v;
+    if (!a.positive(v)) return "--lambda expects a number > 0";
+    o.spec.lambda = v;
+    return "";
+  };
+  h["--duration"] = [](Args& a, CliOptions& o) -> std::string {
+    double v;
+    if (!a.positive(v) || v > 1e5) return "--duration expects seconds in (0, 1e5]";
+    o.spec.duration_s = v;
+    return "";
+  };
+  h["--noise"] = [](Args&, CliOptions& o) {
+    o.spec.noise = SensorNoise{1.0, 0.005};
+    return std::string();
+  };
+  h["--calib"] = [](Args& a, CliOptions& o) -> std::string {
+    double e[5];
+    if (!a.numbers(5, e)) return "--calib expects 5 numbers";
+    for (double x : e)
+      if (!(x > -1.0)) return "--calib errors must be > -1 (relative)";
+    o.spec.calibration = CalibrationError{e[0], e[1], e[2], e[3], e[4]};
+    return "";
+  };
+  h["--seed"] = [](Args& a, CliOptions& o) -> std::string {
+    long n = 0;
+    if (!to_int(a.take(), n) || n < 0) return "--seed expects a non-negative integer";
+    o.spec.seed = o.spec.mppi.seed = static_cast<std::uint64_t>(n);
+    return "";
+  };
+  h["--joint-limits"] = [](Args& a, CliOptions& o) -> std::string {
+    const std::string v = a.take() ? a.argv[a.i] : "";
+    if (v == "legacy") o.spec.robot.limits = afma6::JointLimits<double>::legacy();
+    else if (v == "visp37") o.spec.robot.limits = afma6::JointLimits<double>::visp37();
+    else return "--joint-limits expects legacy or visp37";
+    return "";
+  };
+  return h;
+}
+
+void add_mppi_handlers(std::map<std::string, Handler>& h) {
+  h["--samples"] = [](Args& a, CliOptions& o) -> std::string {
+    long n = 0;
+    if (!to_int(a.take(), n) || n < 1) return "--samples expects a positive integer";
+    o.spec.mppi.samples = static_cast<int>(n);
+    return "";
+  };
+  h["--horizon"] = [](Args& a, CliOptions& o) -> std::string {
+    long n = 0;
+    if (!to_int(a.take(), n) || n < 1) return "--horizon expects a positive integer";
+    o.spec.mppi.horizon = static_cast<int>(n);
+    return "";
+  };
+  h["--sigma"] = [](Args& a, CliOptions& o) -> std::string {
+    Vec6<double> s;
+    if (!a.numbers(6, s.data())) return "--sigma expects 6 variances";
+    for (int i = 0; i < 6; ++i)
+      if (!(s(i) > 0.0)) return "--sigma variances must be > 0";
+    o.spec.mppi.sigma2 = s;
+    return "";
+  };
+  h["--vmax"] = [](Args& a, CliOptions& o) { return a.positive(o.spec.mppi.v_max) ? "" : "--vmax expects a number > 0"; };
+  h["--wmax"] = [](Args& a, CliOptions& o) { return a.positive(o.spec.mppi.w_max) ? "" : "--wmax expects a number > 0"; };
+  h["--zmax"] = [](Args& a, CliOptions& o) { return a.positive(o.spec.mppi.z_max) ? "" : "--zmax expects a depth > 0 [m]"; };
+  h["--visibility"] = [](Args& a, CliOptions& o) -> std::string {
+    const std::string v = a.take() ? a.argv[a.i] : "";
+    if (v == "none") o.spec.mppi.visibility = mppi::PbvsVisibility::kNone;
+    else if (v == "eq17") o.spec.mppi.visibility = mppi::PbvsVisibility::kEq17;
+    else if (v == "eq18") o.spec.mppi.visibility = mppi::PbvsVisibility::kEq18;
+    else return "--visibility expects none, eq17 or eq18";
+    return "";
+  };
+  h["--weighting"] = [](Args& a, CliOptions& o) -> std::string {
+    const std::string v = a.take() ? a.argv[a.i] : "";
+    if (v == "whole") o.spec.mppi.weighting = mppi::Weighting::kWholeTrajectory;
+    else if (v == "cost-to-go") o.spec.mppi.weighting = mppi::Weighting::kCostToGo;
+    else return "--weighting expects whole or cost-to-go";
+    return "";
+  };
+  h["--keep-nominal"] = [](Args&, CliOptions& o) {
+    o.spec.mppi.keep_nominal_sample = true;
+    return std::string();
+  };
+  h["--threads"] = [](Args& a, CliOptions& o) -> std::string {
+    long n = 0;
+    if (!to_int(a.take(), n) || n < 1 || n > 4) return "--threads expects 1, 2, 3 or 4";
+    o.spec.mppi.threads = static_cast<int>(n);
+    return "";
+  };
+  h["--trajectory"] = [](Args& a, CliOptions& o) -> std::string {
+    if (!a.take()) return "--trajectory expects a file name";
+    o.trajectory_path = a.argv[a.i];
+    return "";
+  };
+  h["--summary-json"] = [](Args& a, CliOptions& o) -> std::string {
+    if (!a.take()) return "--summary-json expects a file name or -";
+    o.summary_path = a.argv[a.i];
+    return "";
+  };
+}
+
+bool compiled(int K, int T) {
+  for (const auto& kt : compiled_mppi_configs())
+    if (kt.first == K && kt.second == T) return true;
+  return false;
+}
 
 }  // namespace
 
 CliParse parse_cli(int argc, char** argv, CliOptions& opt, std::string& err) {
-  bool have_scheme = false, have_init = false;
+  auto handlers = task_handlers();
+  add_mppi_handlers(handlers);
   opt.spec.oMc_desired = paper_desired_pose_1<double>();
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    const char* next = i + 1 < argc ? argv[i + 1] : nullptr;
-    double num[6];
-    long n = 0;
-    if (a == "--help" || a == "-h") return CliParse::kHelp;
-    if (a == "--scheme") {
-      const auto s = next ? parse_scheme(next) : std::nullopt;
-      if (!s) return err = "--scheme expects c-ibvs, c-3dvs or c-pbvs", CliParse::kError;
-      opt.spec.scheme = *s;
-      have_scheme = true;
-      ++i;
-    } else if (a == "--case") {
-      if (!to_int(next, n) || n < 0 || n > 3) return err = "--case expects 0, 1, 2 or 3", CliParse::kError;
-      opt.spec.l_case = static_cast<InteractionCase>(n);
-      ++i;
-    } else if (a == "--lambda") {
-      if (!to_double(next, num[0]) || !(num[0] > 0.0)) return err = "--lambda expects a number > 0", CliParse::kError;
-      opt.spec.lambda = num[0];
-      ++i;
-    } else if (a == "--init") {
-      if (!read_numbers(argc, argv, i, 6, num, err)) return CliParse::kError;
-      opt.spec.oMc_init = pose_from(num);
-      have_init = true;
-    } else if (a == "--desired") {
-      if (next && std::string(next) == "pc2") {
-        opt.spec.oMc_desired = paper_desired_pose_2<double>();
-        ++i;
-      } else {
-        if (!read_numbers(argc, argv, i, 6, num, err)) return CliParse::kError;
-        opt.spec.oMc_desired = pose_from(num);
-      }
-    } else if (a == "--duration") {
-      if (!to_double(next, num[0]) || !(num[0] > 0.0) || num[0] > 1e5)
-        return err = "--duration expects seconds in (0, 1e5]", CliParse::kError;
-      opt.spec.duration_s = num[0];
-      ++i;
-    } else if (a == "--noise") {
-      opt.spec.noise = SensorNoise{1.0, 0.005};
-    } else if (a == "--calib") {
-      if (!read_numbers(argc, argv, i, 5, num, err)) return CliParse::kError;
-      for (int k = 0; k < 5; ++k)
-        if (!(num[k] > -1.0)) return err = "--calib errors must be > -1 (relative)", CliParse::kError;
-      opt.spec.calibration = CalibrationError{num[0], num[1], num[2], num[3], num[4]};
-    } else if (a == "--seed") {
-      if (!to_int(next, n) || n < 0) return err = "--seed expects a non-negative integer", CliParse::kError;
-      opt.spec.seed = static_cast<std::uint64_t>(n);
-      ++i;
-    } else if (a == "--joint-limits") {
-      const std::string v = next ? next : "";
-      if (v == "legacy")
-        opt.spec.robot.limits = afma6::JointLimits<double>::legacy();
-      else if (v == "visp37")
-        opt.spec.robot.limits = afma6::JointLimits<double>::visp37();
-      else
-        return err = "--joint-limits expects legacy or visp37", CliParse::kError;
-      ++i;
-    } else if (a == "--trajectory" || a == "--summary-json") {
-      if (!next) return err = a + " expects a file name", CliParse::kError;
-      (a == "--trajectory" ? opt.trajectory_path : opt.summary_path) = next;
-      ++i;
-    } else {
-      return err = "unknown argument '" + a + "'", CliParse::kError;
-    }
+  for (Args a{argc, argv, 1}; a.i < argc; ++a.i) {
+    const std::string flag = argv[a.i];
+    if (flag == "--help" || flag == "-h") return CliParse::kHelp;
+    const auto it = handlers.find(flag);
+    if (it == handlers.end()) return err = "unknown argument '" + flag + "'", CliParse::kError;
+    err = it->second(a, opt);
+    if (!err.empty()) return CliParse::kError;
   }
-  if (!have_scheme) return err = "--scheme is required", CliParse::kError;
-  if (!have_init) return err = "--init is required", CliParse::kError;
+  if (!opt.have_scheme) return err = "--scheme is required", CliParse::kError;
+  if (!opt.have_init) return err = "--init is required", CliParse::kError;
+  if (is_mppi(opt.spec.scheme) && !compiled(opt.spec.mppi.samples, opt.spec.mppi.horizon)) {
+    err = "no compiled MPPI configuration K=" + std::to_string(opt.spec.mppi.samples) +
+          " T=" + std::to_string(opt.spec.mppi.horizon) + "; compiled (K x T):";
+    for (const auto& kt : compiled_mppi_configs()) err += " " + std::to_string(kt.first) + "x" + std::to_string(kt.second);
+    return CliParse::kError;
+  }
   return CliParse::kOk;
 }
 

@@ -11,6 +11,8 @@ struct CliOptions {
   TaskSpec spec;
   std::string trajectory_path;  ///< empty: no CSV
   std::string summary_path;     ///< empty or "-": stdout
+  bool have_scheme = false;
+  bool have_init = false;
 };
 
 enum class CliParse { kOk, kHelp, kError };

@@ -6,75 +6,56 @@
 #include "mppi_vs/firmware/control_loop.hpp"
 #include "mppi_vs/platform/host/host_clock.hpp"
 #include "mppi_vs/platform/ports.hpp"
+#include "mppi_vs/sim/controllers.hpp"
 
 namespace mppi_vs::sim {
 
+namespace {
+struct SchemeName {
+  Scheme scheme;
+  const char* name;
+};
+constexpr SchemeName kSchemeNames[] = {
+    {Scheme::kClassicalIbvs, "c-ibvs"}, {Scheme::kClassical3dvs, "c-3dvs"}, {Scheme::kClassicalPbvs, "c-pbvs"},
+    {Scheme::kMppiIbvs, "mppi-ibvs"},   {Scheme::kMppi3dvs, "mppi-3dvs"},   {Scheme::kMppiPbvs, "mppi-pbvs"},
+};
+}  // namespace
+
 std::optional<Scheme> parse_scheme(const std::string& name) {
-  if (name == "c-ibvs") return Scheme::kClassicalIbvs;
-  if (name == "c-3dvs") return Scheme::kClassical3dvs;
-  if (name == "c-pbvs") return Scheme::kClassicalPbvs;
+  for (const auto& s : kSchemeNames)
+    if (name == s.name) return s.scheme;
   return std::nullopt;
 }
 
 const char* scheme_name(Scheme s) {
-  switch (s) {
-    case Scheme::kClassicalIbvs: return "c-ibvs";
-    case Scheme::kClassical3dvs: return "c-3dvs";
-    case Scheme::kClassicalPbvs: return "c-pbvs";
-  }
+  for (const auto& n : kSchemeNames)
+    if (n.scheme == s) return n.name;
   return "?";
 }
 
-double convergence_threshold(Scheme s) { return s == Scheme::kClassicalIbvs ? 0.6 : 0.003; }
+bool is_mppi(Scheme s) { return s == Scheme::kMppiIbvs || s == Scheme::kMppi3dvs || s == Scheme::kMppiPbvs; }
+bool is_image_based(Scheme s) { return s == Scheme::kClassicalIbvs || s == Scheme::kMppiIbvs; }
+
+double convergence_threshold(Scheme s) { return is_image_based(s) ? 0.6 : 0.003; }
+
+double effective_lambda(const TaskSpec& spec) {
+  if (spec.lambda) return *spec.lambda;
+  switch (spec.scheme) {
+    case Scheme::kMppiIbvs: return 100.0;
+    case Scheme::kMppi3dvs: return 1e-2;
+    case Scheme::kMppiPbvs: return 1e-3;
+    default: return 0.5;
+  }
+}
 
 namespace {
 
-// The firmware controllers behind one host-side interface.
-struct HostController {
-  virtual ~HostController() = default;
-  virtual Status reset(const FeatureFrame<float>& f) = 0;
-  virtual Status step(const FeatureFrame<float>& f, Vec6<float>& v) = 0;
-  virtual void observe_applied_twist(const Vec6<float>& v) = 0;
-};
-
-template <class Law>
-struct LawController final : HostController {
-  Law law;
-  Status reset(const FeatureFrame<float>& f) override { return law.reset(f); }
-  Status step(const FeatureFrame<float>& f, Vec6<float>& v) override { return law.step(f, v); }
-  void observe_applied_twist(const Vec6<float>& v) override { law.observe_applied_twist(v); }
-};
-
-template <class Law>
-std::unique_ptr<HostController> make_law(const ClassicalParams<float>& p, const VisualTarget<float>& target) {
-  auto c = std::make_unique<LawController<Law>>();
-  if (c->law.configure(p, target) != Status::kOk) return nullptr;
-  return c;
-}
-
-std::unique_ptr<HostController> make_controller(const TaskSpec& spec, const CameraIntrinsics<double>& cam,
-                                                const VisualTarget<float>& target) {
-  ClassicalParams<float> p;
-  p.lambda = static_cast<float>(spec.lambda);
-  p.dt = static_cast<float>(spec.dt);
-  p.l_case = spec.l_case;
-  const CalibrationError& e = spec.calibration;
-  p.cam_hat = cam.with_errors(e.df, e.drho_u, e.drho_v, e.du0, e.dv0).cast<float>();
-  switch (spec.scheme) {
-    case Scheme::kClassicalIbvs: return make_law<ClassicalIbvs<float>>(p, target);
-    case Scheme::kClassical3dvs: return make_law<Classical3dvs<float>>(p, target);
-    case Scheme::kClassicalPbvs: return make_law<ClassicalPbvs<float>>(p, target);
-  }
-  return nullptr;
-}
-
 // The convergence metric on the true (noise-free) view.
 double feature_error(Scheme s, const CameraView& view, const VisualTarget<double>& target) {
+  if (s == Scheme::kClassicalPbvs || s == Scheme::kMppiPbvs) return (target.cdMo * view.cMo.inverse()).t.norm();
   double sq = 0.0;
-  if (s == Scheme::kClassicalPbvs) return (target.cdMo * view.cMo.inverse()).t.norm();
   for (int i = 0; i < kNumPoints; ++i)
-    sq += s == Scheme::kClassicalIbvs ? (view.uv[i] - target.uv[i]).squaredNorm()
-                                      : (view.cP[i] - target.cP[i]).squaredNorm();
+    sq += is_image_based(s) ? (view.uv[i] - target.uv[i]).squaredNorm() : (view.cP[i] - target.cP[i]).squaredNorm();
   return std::sqrt(sq);
 }
 
@@ -89,67 +70,88 @@ void score_final_pose(const Pose<double>& oMc, const Pose<double>& oMcd, Episode
   r.success = !r.r_lm && !r.p_out && !r.r_jl;
 }
 
+VisualTarget<float> to_float(const VisualTarget<double>& t) {
+  VisualTarget<float> f;
+  for (int i = 0; i < kNumPoints; ++i) {
+    f.uv[i] = t.uv[i].cast<float>();
+    f.cP[i] = t.cP[i].cast<float>();
+  }
+  f.cdMo = t.cdMo.cast<float>();
+  return f;
+}
+
+using Loop = ControlLoop<float, HostController, platform::HostClock, platform::MailboxFeatureSensor<float>,
+                         platform::LatchVelocityActuator<float>>;
+
+// The world and the controller of one episode.
+struct World {
+  RobotSim robot;
+  CameraSim camera;
+  VisualTarget<double> target;
+  std::unique_ptr<HostController> controller;
+  platform::HostClock clock;
+  platform::MailboxFeatureSensor<float> sensor;
+  platform::LatchVelocityActuator<float> actuator;
+
+  explicit World(const TaskSpec& spec)
+      : robot(spec.robot),
+        camera(CameraIntrinsics<double>::paper(), paper_object_points<double>(), spec.noise, spec.seed) {}
+};
+
+// Places the robot and builds the controller; false with a reason if the task cannot start.
+bool set_up(const TaskSpec& spec, World& w, std::string* error) {
+  if (!w.robot.set_camera_pose(spec.oMc_init)) {
+    if (error) *error = "initial pose is outside the Afma6 joint limits";
+    return false;
+  }
+  if (!w.camera.view(w.robot.camera_pose()).all_visible) {
+    if (error) *error = "a point is outside the image at the initial pose";
+    return false;
+  }
+  const auto cam = w.camera.intrinsics();
+  w.target = make_target(spec.oMc_desired, w.camera.object_points(), cam);
+  const CalibrationError& e = spec.calibration;
+  const auto cam_hat = cam.with_errors(e.df, e.drho_u, e.drho_v, e.du0, e.dv0).cast<float>();
+  w.controller = make_controller(spec, to_float(w.target), cam_hat, error);
+  return w.controller != nullptr;
+}
+
 }  // namespace
 
 std::optional<EpisodeResult> run_episode(const TaskSpec& spec, std::vector<TrajectorySample>* trajectory,
                                          std::string* error) {
-  RobotSim robot(spec.robot);
-  if (!robot.set_camera_pose(spec.oMc_init)) {
-    if (error) *error = "initial pose is outside the Afma6 joint limits";
-    return std::nullopt;
-  }
-  const auto cam = CameraIntrinsics<double>::paper();
-  CameraSim camera(cam, paper_object_points<double>(), spec.noise, spec.seed);
-  if (!camera.view(robot.camera_pose()).all_visible) {
-    if (error) *error = "a point is outside the image at the initial pose";
-    return std::nullopt;
-  }
-  const VisualTarget<double> target = make_target(spec.oMc_desired, camera.object_points(), cam);
-  VisualTarget<float> target_f;
-  for (int i = 0; i < kNumPoints; ++i) {
-    target_f.uv[i] = target.uv[i].cast<float>();
-    target_f.cP[i] = target.cP[i].cast<float>();
-  }
-  target_f.cdMo = target.cdMo.cast<float>();
-  auto controller = make_controller(spec, cam, target_f);
-  if (!controller) {
-    if (error) *error = "invalid controller parameters";
-    return std::nullopt;
-  }
-  platform::HostClock clock;
-  platform::MailboxFeatureSensor<float> sensor;
-  platform::LatchVelocityActuator<float> actuator;
-  ControlLoop<float, HostController, platform::HostClock, platform::MailboxFeatureSensor<float>,
-              platform::LatchVelocityActuator<float>>
-      loop(*controller, clock, sensor, actuator);
-
+  World w(spec);
+  if (!set_up(spec, w, error)) return std::nullopt;
+  Loop loop(*w.controller, w.clock, w.sensor, w.actuator);
   EpisodeResult r;
   const int n_steps = static_cast<int>(std::lround(spec.duration_s / spec.dt));
   const double threshold = convergence_threshold(spec.scheme);
   for (int k = 0; k < n_steps; ++k) {
-    const Pose<double> oMc = robot.camera_pose();
-    const CameraView view = camera.view(oMc);
+    const Pose<double> oMc = w.robot.camera_pose();
+    const CameraView view = w.camera.view(oMc);
     if (!view.all_visible) {  // the robot stops at once
       r.p_out = true;
       break;
     }
-    r.final_feature_error = feature_error(spec.scheme, view, target);
+    r.final_feature_error = feature_error(spec.scheme, view, w.target);
     if (!r.converged && r.final_feature_error < threshold) {
       r.converged = true;
       r.convergence_time_s = k * spec.dt;
     }
-    sensor.post(camera.measure(view, static_cast<std::uint32_t>(k)));
+    w.sensor.post(w.camera.measure(view, static_cast<std::uint32_t>(k)));
     const LoopTick<float> tick = loop.tick();
     const Vec6<double> v_c = tick.command.cast<double>();
-    const RobotStepReport rep = robot.step(v_c, spec.dt);
-    actuator.report_applied(robot.applied_camera_twist().cast<float>());
+    const RobotStepReport rep = w.robot.step(v_c, spec.dt);
+    w.actuator.report_applied(w.robot.applied_camera_twist().cast<float>());
     r.r_jl = r.r_jl || rep.joint_limit_stop;
+    r.max_compute_ms = std::max(r.max_compute_ms, static_cast<double>(tick.compute_ns) * 1e-6);
     ++r.steps;
     if (trajectory)
-      trajectory->push_back(TrajectorySample{k * spec.dt, robot.joints(), v_c, oMc, view.uv, r.final_feature_error,
-                                             tick.status, rep.joint_limit_stop});
+      trajectory->push_back(TrajectorySample{k * spec.dt, w.robot.joints(), v_c, oMc, view.uv, r.final_feature_error,
+                                             tick.status, rep.joint_limit_stop, w.controller->effective_samples(),
+                                             static_cast<double>(tick.compute_ns) * 1e-6});
   }
-  score_final_pose(robot.camera_pose(), spec.oMc_desired, r);
+  score_final_pose(w.robot.camera_pose(), spec.oMc_desired, r);
   return r;
 }
 

@@ -67,3 +67,26 @@ TEST(NoAllocation, ControlLoopTick) {
   EXPECT_EQ(actuator.last().norm(), 0.0f);
   EXPECT_EQ(test::allocation_count() - before, 0u);
 }
+
+#include "mppi_vs/firmware/mppi/controller.hpp"
+#include "mppi_vs/firmware/mppi/ibvs_model.hpp"
+#include "mppi_vs/platform/host/thread_pool.hpp"
+
+TEST(NoAllocation, MppiControlStepsSerialAndThreaded) {
+  using Controller = mppi::MppiController<mppi::IbvsModel, 64, 20, 2>;
+  static Controller c;  // static storage, as on the board
+  mppi::IbvsModel m;
+  m.set_target(test::target_at(paper_desired_pose_1<double>()));
+  ASSERT_EQ(c.configure(mppi::MppiParams{}, m, CameraIntrinsics<float>::paper()), Status::kOk);
+  const auto f = test::frame_at(pose_from_paper(0.44, -0.23, -1.35, 10.95, -20.48, -50.15));
+  ASSERT_EQ(c.reset(f), Status::kOk);
+  platform::ThreadPool pool(2);  // created at start-up
+  Vec6<float> v;
+  const std::size_t before = test::allocation_count();
+  for (int k = 0; k < 20; ++k) {
+    ASSERT_EQ(c.step(f, v), Status::kOk);
+    ASSERT_EQ(c.step(f, v, pool), Status::kOk);
+    c.observe_applied_twist(v);
+  }
+  EXPECT_EQ(test::allocation_count() - before, 0u);
+}

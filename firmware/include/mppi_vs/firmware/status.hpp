@@ -14,6 +14,8 @@ enum class Status : std::uint8_t {
   kInvalidDepth,      ///< a depth is not positive
   kFeatureLost,       ///< a point is not tracked (visibility mask)
   kSingular,          ///< the interaction matrix lost rank
+  kNoValidSample,     ///< every MPPI rollout diverged (NaN or infinite cost)
+  kTooManyWorkers,    ///< the executor has more workers than the controller was built for
 };
 
 /// A short, static name of a status, for logs.
@@ -26,6 +28,8 @@ inline const char* to_string(Status s) {
     case Status::kInvalidDepth: return "invalid_depth";
     case Status::kFeatureLost: return "feature_lost";
     case Status::kSingular: return "singular";
+    case Status::kNoValidSample: return "no_valid_sample";
+    case Status::kTooManyWorkers: return "too_many_workers";
   }
   return "unknown";
 }

@@ -3,21 +3,41 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "mppi_vs/firmware/classical.hpp"
+#include "mppi_vs/firmware/mppi/params.hpp"
+#include "mppi_vs/firmware/mppi/pbvs_model.hpp"
 #include "mppi_vs/sim/camera_sim.hpp"
 #include "mppi_vs/sim/robot_sim.hpp"
 
 namespace mppi_vs::sim {
 
-enum class Scheme { kClassicalIbvs, kClassical3dvs, kClassicalPbvs };
+enum class Scheme { kClassicalIbvs, kClassical3dvs, kClassicalPbvs, kMppiIbvs, kMppi3dvs, kMppiPbvs };
 
-/// Parses "c-ibvs", "c-3dvs", "c-pbvs"; nullopt otherwise.
+/// Parses "c-ibvs", "c-3dvs", "c-pbvs", "mppi-ibvs", "mppi-3dvs", "mppi-pbvs".
 std::optional<Scheme> parse_scheme(const std::string& name);
 const char* scheme_name(Scheme s);
+bool is_mppi(Scheme s);
+bool is_image_based(Scheme s);
+
+/// MPPI settings of a task; unset values take the paper's Table I defaults.
+struct MppiSpec {
+  int samples = 2000;  ///< K, one of the compiled configurations
+  int horizon = 175;   ///< T
+  std::optional<Vec6<double>> sigma2;  ///< variance of du
+  double v_max = std::numeric_limits<double>::infinity();  ///< |v_i| bound of g(v) [m/s]
+  double w_max = std::numeric_limits<double>::infinity();  ///< |w_i| bound [rad/s]
+  double z_max = std::numeric_limits<double>::infinity();  ///< IBVS 3D constraint on depths [m]
+  mppi::PbvsVisibility visibility = mppi::PbvsVisibility::kNone;
+  mppi::Weighting weighting = mppi::Weighting::kWholeTrajectory;
+  bool keep_nominal_sample = false;
+  std::uint64_t seed = 1;
+  int threads = 1;
+};
 
 /// Relative errors of the controller's camera model (Tests 15-17).
 struct CalibrationError {
@@ -27,7 +47,8 @@ struct CalibrationError {
 struct TaskSpec {
   Scheme scheme = Scheme::kClassicalIbvs;
   InteractionCase l_case = InteractionCase::kCurrent;
-  double lambda = 0.5;  ///< gain of the classical laws [1/s]
+  std::optional<double> lambda;  ///< classical gain [1/s] or MPPI temperature; default by scheme
+  MppiSpec mppi;
   Pose<double> oMc_init;
   Pose<double> oMc_desired;
   double duration_s = 60.0;
@@ -48,6 +69,8 @@ struct TrajectorySample {
   double feature_error = 0.0;               ///< the convergence metric (px or m)
   Status status = Status::kOk;
   bool joint_limit_stop = false;
+  double effective_samples = 0.0;  ///< MPPI: (sum w)^2 / sum w^2 of the step
+  double compute_ms = 0.0;         ///< controller time of the step [ms]
 };
 
 struct EpisodeResult {
@@ -60,12 +83,17 @@ struct EpisodeResult {
   double final_translation_error_m = 0.0;
   double final_rotation_error_deg = 0.0;
   double final_feature_error = 0.0;
+  double max_compute_ms = 0.0;  ///< slowest control step [ms]
   int steps = 0;
 };
 
 /// Convergence rule: |e| < 0.6 px on the 8 pixel errors (IBVS), |e| < 3 mm on
 /// the 12 point errors (3DVS) or on c*t_c (PBVS).
 double convergence_threshold(Scheme s);
+
+/// The lambda a task runs with: the given one, else 0.5 (classical), 100
+/// (MPPI-IBVS), 1e-2 (MPPI-3DVS), 1e-3 (MPPI-PBVS).
+double effective_lambda(const TaskSpec& spec);
 
 /// Runs the episode; appends one sample per period to trajectory if given.
 /// Returns nullopt (and says why in error) if the task cannot start: the

@@ -1,0 +1,72 @@
+// An MPPI visual-servoing controller: the MPPI core plus what runs around it
+// on the board, with the same shape as the classical laws (reset with the
+// first frame, step per frame, observe_applied_twist from odometry).
+#pragma once
+
+#include "mppi_vs/firmware/depth_estimator.hpp"
+#include "mppi_vs/firmware/feature_frame.hpp"
+#include "mppi_vs/firmware/mppi/core.hpp"
+
+namespace mppi_vs::mppi {
+
+template <class Model, int K, int T, int W = 1>
+class MppiController {
+ public:
+  using Core = MppiCore<Model, K, T, W>;
+
+  /// cam_hat: the controller's intrinsics, for the depth propagation.
+  Status configure(const MppiParams& params, const Model& model, const CameraIntrinsics<float>& cam_hat) {
+    cam_hat_ = cam_hat;
+    initialized_ = false;
+    if (!(cam_hat.fu > 0.0f) || !(cam_hat.fv > 0.0f)) return configured_ = false, Status::kInvalidParameter;
+    configured_ = core_.configure(params, model) == Status::kOk;
+    return configured_ ? Status::kOk : Status::kInvalidParameter;
+  }
+
+  /// Starts servoing: zero control sequence, depths known at start from first.cP.
+  Status reset(const FeatureFrame<float>& first) {
+    if (!configured_) return Status::kInvalidParameter;
+    const Status s = validate_frame(first);
+    if (s != Status::kOk) return s;
+    core_.reset();
+    depth_.reset(first.cP);
+    last_uv_ = first.uv;
+    initialized_ = true;
+    return Status::kOk;
+  }
+
+  template <class Executor>
+  Status step(const FeatureFrame<float>& frame, Vec6<float>& v_c, Executor& executor) {
+    v_c.setZero();
+    if (!configured_) return Status::kInvalidParameter;
+    if (!initialized_) return Status::kNotInitialized;
+    const Status s = validate_frame(frame);
+    if (s != Status::kOk) return s;
+    float x0[Model::kStateDim];
+    core_.model().make_state(frame, depth_.Z, x0);
+    last_uv_ = frame.uv;
+    return core_.solve(x0, v_c, executor);
+  }
+  Status step(const FeatureFrame<float>& frame, Vec6<float>& v_c) {
+    SerialExecutor serial;
+    return step(frame, v_c, serial);
+  }
+
+  /// The twist the robot executed over the last period: propagates the depths.
+  void observe_applied_twist(const Vec6<float>& v_applied) {
+    if (initialized_) depth_.propagate(v_applied, last_uv_, cam_hat_, core_.params().dt);
+  }
+
+  const Core& core() const { return core_; }
+  const DepthEstimator<float>& depth() const { return depth_; }
+
+ private:
+  Core core_;
+  DepthEstimator<float> depth_;
+  CameraIntrinsics<float> cam_hat_;
+  std::array<Vec2<float>, kNumPoints> last_uv_{};
+  bool configured_ = false;
+  bool initialized_ = false;
+};
+
+}  // namespace mppi_vs::mppi

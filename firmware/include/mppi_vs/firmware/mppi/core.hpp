@@ -1,0 +1,271 @@
+// The MPPI core (Section III-A, eq. 13): one class template serves every
+// scheme; a scheme is a Model (state, dynamics, running cost) plugged in.
+//
+// Sizes are compile-time: K samples, T horizon steps, W workers at most.
+// All storage is inside the object; nothing is allocated. The K x T x 6
+// noise is never stored: pass 1 rolls out each block of kLanes samples
+// from its own random streams and keeps only the K costs; pass 2
+// regenerates the same noise and accumulates the weighted perturbations
+// into one O(T) accumulator per worker, in 64-bit fixed point, so that the
+// sum is exact and the same for any number of workers or order of samples.
+//
+// Model requirements (all per block of L lanes, one lane per sample):
+//   static constexpr int kStateDim;
+//   template <int L> void step(float (&x)[kStateDim][L], const float (&v)[6][L], float dt) const;
+//   template <int L> void cost(const float (&x)[kStateDim][L], float (&q)[L]) const;
+#pragma once
+
+#include <cstdint>
+#include <limits>
+
+#include "mppi_vs/firmware/mppi/executor.hpp"
+#include "mppi_vs/firmware/mppi/gaussian.hpp"
+#include "mppi_vs/firmware/mppi/params.hpp"
+
+namespace mppi_vs::mppi {
+
+/// Diagnostics of the last solve().
+struct SolveStats {
+  float min_cost = 0.0f;        ///< smallest S_k
+  float effective_samples = 0;  ///< (sum w)^2 / sum w^2 (whole-trajectory weights)
+  int valid_samples = 0;        ///< samples with a finite cost
+};
+
+template <class Model, int K, int T, int W = 1, int kLanes = 8>
+class MppiCore {
+  static_assert(K >= 1 && T >= 1 && W >= 1, "MppiCore: K, T and W must be positive");
+  static_assert(kLanes >= 1 && kLanes <= 64, "MppiCore: lanes out of range");
+
+ public:
+  static constexpr int kStateDim = Model::kStateDim;
+  static constexpr int kSamples = K;
+  static constexpr int kHorizon = T;
+  static constexpr int kMaxWorkers = W;
+  static constexpr int kBlocks = (K + kLanes - 1) / kLanes;
+  using StateVector = float[kStateDim];
+
+  Status configure(const MppiParams& params, const Model& model) {
+    configured_ = validate(params) == Status::kOk;
+    if (!configured_) return Status::kInvalidParameter;
+    params_ = params;
+    model_ = model;
+    for (int j = 0; j < 6; ++j) {
+      sigma_[j] = dmath::sqrt(params.sigma2(j));
+      r_[j] = 0.5f * params.lambda / params.sigma2(j);  // R = lambda/2 inv(Sigma_u)
+    }
+    reset();
+    return Status::kOk;
+  }
+
+  /// Zero control sequence, step counter back to 0.
+  void reset() {
+    for (int t = 0; t < T; ++t)
+      for (int j = 0; j < 6; ++j) u_[t][j] = 0.0f;
+    step_ = 0;
+  }
+
+  /// One MPPI iteration from the current state x0: updates the sequence by
+  /// eq. 13, writes the first control g(u_0) [m/s, rad/s] to u0, then shifts
+  /// the sequence (warm start). On failure u0 is zero.
+  template <class Executor>
+  Status solve(const StateVector& x0, Vec6<float>& u0, Executor& executor) {
+    u0.setZero();
+    if (!configured_) return Status::kInvalidParameter;
+    if (executor.workers() > W || executor.workers() < 1) return Status::kTooManyWorkers;
+    for (int i = 0; i < kStateDim; ++i)
+      if (!dmath::is_finite(x0[i])) return Status::kNonFiniteInput;
+    clear_accumulators();
+    executor.run(kBlocks, [&](int b, int w) { rollout_block(x0, b, w); });
+    if (!compute_weights()) {
+      ++step_;
+      return Status::kNoValidSample;
+    }
+    executor.run(kBlocks, [&](int b, int w) { accumulate_block(x0, b, w); });
+    apply_update();
+    for (int j = 0; j < 6; ++j) u0(j) = u_[0][j];
+    shift();
+    ++step_;
+    return Status::kOk;
+  }
+  Status solve(const StateVector& x0, Vec6<float>& u0) {
+    SerialExecutor serial;
+    return solve(x0, u0, serial);
+  }
+
+  const SolveStats& stats() const { return stats_; }
+  const MppiParams& params() const { return params_; }
+  const Model& model() const { return model_; }
+  /// The nominal control u_t [m/s, rad/s] (after the last shift).
+  float control(int t, int j) const { return u_[t][j]; }
+  std::uint64_t step_count() const { return step_; }
+
+ private:
+  static constexpr float kFixedScale = 0x1.0p40f;  // fixed point: 2^-40 resolution
+
+  static std::int64_t to_fixed(float x) { return static_cast<std::int64_t>(x * kFixedScale); }
+  static float clamp(float x, float lo, float hi) { return x < lo ? lo : (x > hi ? hi : x); }
+
+  void clear_accumulators() {
+    for (int w = 0; w < W; ++w)
+      for (int t = 0; t < T; ++t) {
+        den_[w][t] = 0;
+        ctg_min_[w][t] = std::numeric_limits<float>::infinity();
+        for (int j = 0; j < 6; ++j) num_[w][t][j] = 0;
+      }
+  }
+
+  // The perturbations of block b at time t; lane 0 of block 0 stays at
+  // du = 0 if the nominal sample is kept. Called in the same order by both
+  // passes, so both see the same noise.
+  void draw_noise(GaussianLanes<kLanes>& g, int b, float (&du)[6][kLanes]) const {
+    float z[6][kLanes];
+    g.next_pair(z[0], z[1]);
+    g.next_pair(z[2], z[3]);
+    g.next_pair(z[4], z[5]);
+    for (int j = 0; j < 6; ++j)
+      for (int l = 0; l < kLanes; ++l) du[j][l] = sigma_[j] * z[j][l];
+    if (b == 0 && params_.keep_nominal_sample)
+      for (int j = 0; j < 6; ++j) du[j][0] = 0.0f;
+  }
+
+  // Rolls the block out; c[t][l] receives dt * running cost of step t.
+  void simulate_block(const StateVector& x0, int b, float (&c)[T][kLanes]) const {
+    GaussianLanes<kLanes> g;
+    g.seed(params_.seed, step_, static_cast<std::uint64_t>(b) * kLanes);
+    float x[kStateDim][kLanes];
+    for (int i = 0; i < kStateDim; ++i)
+      for (int l = 0; l < kLanes; ++l) x[i][l] = x0[i];
+    const float k_quad = 0.5f * (1.0f - 1.0f / params_.nu);
+    for (int t = 0; t < T; ++t) {
+      float du[6][kLanes], v[6][kLanes], q[kLanes], control_cost[kLanes] = {};
+      draw_noise(g, b, du);
+      for (int j = 0; j < 6; ++j) {
+        const float u = u_[t][j], lo = params_.u_min(j), hi = params_.u_max(j), r = r_[j];
+        for (int l = 0; l < kLanes; ++l) {
+          v[j][l] = clamp(u + du[j][l], lo, hi);  // g(v) inside the dynamics
+          control_cost[l] += r * (k_quad * du[j][l] * du[j][l] + u * du[j][l] + 0.5f * u * u);
+        }
+      }
+      model_.template step<kLanes>(x, v, params_.dt);
+      model_.template cost<kLanes>(x, q);
+      for (int l = 0; l < kLanes; ++l) c[t][l] = params_.dt * (q[l] + control_cost[l]);
+    }
+  }
+
+  // Turns per-step costs into the weighting cost of each step (in place):
+  // the whole sum for every t, or the cost-to-go from t.
+  void weighting_costs(float (&c)[T][kLanes]) const {
+    float acc[kLanes] = {};
+    for (int t = T - 1; t >= 0; --t)
+      for (int l = 0; l < kLanes; ++l) c[t][l] = acc[l] += c[t][l];
+    if (params_.weighting == Weighting::kWholeTrajectory)
+      for (int t = 1; t < T; ++t)
+        for (int l = 0; l < kLanes; ++l) c[t][l] = c[0][l];
+  }
+
+  static float sanitize(float s) { return dmath::is_finite(s) ? s : std::numeric_limits<float>::infinity(); }
+
+  void rollout_block(const StateVector& x0, int b, int w) {
+    float(&c)[T][kLanes] = scratch_[w];
+    simulate_block(x0, b, c);
+    weighting_costs(c);
+    for (int l = 0; l < kLanes; ++l) {
+      const int k = b * kLanes + l;
+      if (k >= K) break;
+      cost_[k] = sanitize(c[0][l]);
+    }
+    if (params_.weighting == Weighting::kCostToGo)
+      for (int t = 0; t < T; ++t)
+        for (int l = 0; l < kLanes && b * kLanes + l < K; ++l) {
+          const float s = sanitize(c[t][l]);
+          if (s < ctg_min_[w][t]) ctg_min_[w][t] = s;
+        }
+  }
+
+  // Minimum costs, the whole-trajectory weights and their statistics, in
+  // sample order (serial, hence deterministic). False if no sample is finite.
+  bool compute_weights() {
+    float s_min = std::numeric_limits<float>::infinity();
+    stats_ = SolveStats{};
+    for (int k = 0; k < K; ++k) {
+      if (cost_[k] < s_min) s_min = cost_[k];
+      if (cost_[k] < std::numeric_limits<float>::infinity()) ++stats_.valid_samples;
+    }
+    if (!(s_min < std::numeric_limits<float>::infinity())) return false;
+    for (int t = 0; t < T; ++t) {
+      float m = ctg_min_[0][t];
+      for (int w = 1; w < W; ++w) m = ctg_min_[w][t] < m ? ctg_min_[w][t] : m;
+      min_[t] = params_.weighting == Weighting::kCostToGo ? m : s_min;
+    }
+    float sum = 0.0f, sum_sq = 0.0f;
+    const float inv_lambda = 1.0f / params_.lambda;
+    for (int k = 0; k < K; ++k) {
+      const float wk = dmath::exp(-(cost_[k] - s_min) * inv_lambda);
+      sum += wk;
+      sum_sq += wk * wk;
+    }
+    stats_.min_cost = s_min;
+    stats_.effective_samples = sum * sum / sum_sq;
+    return true;
+  }
+
+  void accumulate_block(const StateVector& x0, int b, int w) {
+    float(&c)[T][kLanes] = scratch_[w];
+    if (params_.weighting == Weighting::kCostToGo) {
+      simulate_block(x0, b, c);  // the same rollout again: the same bits
+      weighting_costs(c);
+    }
+    GaussianLanes<kLanes> g;
+    g.seed(params_.seed, step_, static_cast<std::uint64_t>(b) * kLanes);
+    const float inv_lambda = 1.0f / params_.lambda;
+    float weight[kLanes];
+    for (int t = 0; t < T; ++t) {
+      float du[6][kLanes];
+      draw_noise(g, b, du);
+      for (int l = 0; l < kLanes; ++l) {
+        const int k = b * kLanes + l;
+        const float s = k >= K ? std::numeric_limits<float>::infinity()
+                               : (params_.weighting == Weighting::kCostToGo ? sanitize(c[t][l]) : cost_[k]);
+        if (t == 0 || params_.weighting == Weighting::kCostToGo) weight[l] = dmath::exp(-(s - min_[t]) * inv_lambda);
+        den_[w][t] += to_fixed(weight[l]);
+        for (int j = 0; j < 6; ++j) num_[w][t][j] += to_fixed(weight[l] * du[j][l]);
+      }
+    }
+  }
+
+  void apply_update() {
+    for (int t = 0; t < T; ++t) {
+      std::int64_t den = 0;
+      for (int w = 0; w < W; ++w) den += den_[w][t];
+      for (int j = 0; j < 6; ++j) {
+        std::int64_t num = 0;
+        for (int w = 0; w < W; ++w) num += num_[w][t][j];
+        const float delta = den > 0 ? static_cast<float>(static_cast<double>(num) / static_cast<double>(den)) : 0.0f;
+        u_[t][j] = clamp(u_[t][j] + delta, params_.u_min(j), params_.u_max(j));
+      }
+    }
+  }
+
+  void shift() {
+    for (int t = 0; t + 1 < T; ++t)
+      for (int j = 0; j < 6; ++j) u_[t][j] = u_[t + 1][j];
+    for (int j = 0; j < 6; ++j) u_[T - 1][j] = 0.0f;
+  }
+
+  MppiParams params_;
+  Model model_;
+  bool configured_ = false;
+  std::uint64_t step_ = 0;
+  float sigma_[6] = {};
+  float r_[6] = {};
+  float u_[T][6] = {};
+  float cost_[K] = {};
+  float min_[T] = {};
+  float ctg_min_[W][T] = {};
+  std::int64_t num_[W][T][6] = {};
+  std::int64_t den_[W][T] = {};
+  float scratch_[W][T][kLanes] = {};
+  SolveStats stats_;
+};
+
+}  // namespace mppi_vs::mppi

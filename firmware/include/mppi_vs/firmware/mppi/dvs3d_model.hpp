@@ -1,0 +1,69 @@
+// MPPI-3DVS (Section III-B): the four points in the camera frame [m],
+// P(t+1) = P(t) + L_3d(P) v dt (eq. 3), running cost Q |P - P*|^2.
+// State per lane: X_i, Y_i, Z_i at 3i, 3i+1, 3i+2.
+#pragma once
+
+#include "mppi_vs/firmware/feature_frame.hpp"
+
+namespace mppi_vs::mppi {
+
+/// dP/dt = -v - w x P for every point, on a block of lanes, in place.
+template <int L>
+inline void step_points_3d(float* const* P, const float (&v)[6][L], float dt) {
+  for (int i = 0; i < kNumPoints; ++i) {
+    float* X = P[3 * i];
+    float* Y = P[3 * i + 1];
+    float* Z = P[3 * i + 2];
+    for (int l = 0; l < L; ++l) {
+      const float x = X[l], y = Y[l], z = Z[l];
+      X[l] = x + (-v[0][l] - v[4][l] * z + v[5][l] * y) * dt;
+      Y[l] = y + (-v[1][l] - v[5][l] * x + v[3][l] * z) * dt;
+      Z[l] = z + (-v[2][l] - v[3][l] * y + v[4][l] * x) * dt;
+    }
+  }
+}
+
+/// sum_i |P_i - P*_i|^2 on a block of lanes.
+template <int L>
+inline void points_squared_error(const float* const* P, const float (&p_star)[3 * kNumPoints], float (&sq)[L]) {
+  for (int l = 0; l < L; ++l) sq[l] = 0.0f;
+  for (int r = 0; r < 3 * kNumPoints; ++r)
+    for (int l = 0; l < L; ++l) {
+      const float e = P[r][l] - p_star[r];
+      sq[l] += e * e;
+    }
+}
+
+struct Dvs3dModel {
+  static constexpr int kStateDim = 3 * kNumPoints;
+
+  float q_weight = 35.0f;  ///< Q = q_weight I12 [1/m^2]
+  float p_star[3 * kNumPoints] = {};
+
+  void set_target(const VisualTarget<float>& target) {
+    for (int i = 0; i < kNumPoints; ++i)
+      for (int c = 0; c < 3; ++c) p_star[3 * i + c] = target.cP[i](c);
+  }
+
+  void make_state(const FeatureFrame<float>& f, const std::array<float, kNumPoints>&, float (&x)[kStateDim]) const {
+    for (int i = 0; i < kNumPoints; ++i)
+      for (int c = 0; c < 3; ++c) x[3 * i + c] = f.cP[i](c);
+  }
+
+  template <int L>
+  void step(float (&x)[kStateDim][L], const float (&v)[6][L], float dt) const {
+    float* rows[kStateDim];
+    for (int r = 0; r < kStateDim; ++r) rows[r] = x[r];
+    step_points_3d<L>(rows, v, dt);
+  }
+
+  template <int L>
+  void cost(const float (&x)[kStateDim][L], float (&q)[L]) const {
+    const float* rows[kStateDim];
+    for (int r = 0; r < kStateDim; ++r) rows[r] = x[r];
+    points_squared_error<L>(rows, p_star, q);
+    for (int l = 0; l < L; ++l) q[l] *= q_weight;
+  }
+};
+
+}  // namespace mppi_vs::mppi

@@ -1,0 +1,111 @@
+// MPPI-IBVS (Section III-B): the rollout model s(t+1) = s(t) + L_hat v dt on
+// the four image points in pixels, with the depths Z_i predicted by the 3D
+// point model (eq. 3), and the running cost q = q1 + q2:
+//   q1 = Q |s - s*|^2 [px^2], q2 = 1e7 C1 (a point outside the image or
+//   behind the camera) + 1e5 C2 (a depth beyond Z_max).
+// State per lane: u_i, v_i [px] at 2i, 2i+1 and Z_i [m] at 8 + i.
+#pragma once
+
+#include <limits>
+
+#include "mppi_vs/firmware/classical.hpp"
+
+namespace mppi_vs::mppi {
+
+struct IbvsModel {
+  static constexpr int kStateDim = 3 * kNumPoints;
+
+  InteractionCase l_case = InteractionCase::kCurrent;
+  float q_weight = 2.5f;        ///< Q = q_weight I8 [1/px^2]
+  bool visibility = true;       ///< the 1e7 C1 term
+  float visibility_cost = 1e7f;
+  float z_max = std::numeric_limits<float>::infinity();  ///< C2 bound on every depth [m]
+  float z_max_cost = 1e5f;
+  CameraIntrinsics<float> cam_hat;  ///< the controller's estimate of the intrinsics
+  float s_star[2 * kNumPoints] = {};  ///< desired pixels
+  float z_star[kNumPoints] = {};      ///< desired depths [m]
+  float l_star[2 * kNumPoints][6] = {};  ///< L(s*, Z*) for CASE #2 and #3
+
+  /// Takes s*, Z* from the target and precomputes the constant L(s*, Z*).
+  void set_target(const VisualTarget<float>& target) {
+    std::array<float, kNumPoints> Z;
+    for (int i = 0; i < kNumPoints; ++i) {
+      s_star[2 * i] = target.uv[i](0);
+      s_star[2 * i + 1] = target.uv[i](1);
+      z_star[i] = Z[i] = target.cP[i](2);
+    }
+    const Mat<float, 2 * kNumPoints, 6> L = stacked_interaction_pixel(target.uv, Z, cam_hat);
+    for (int r = 0; r < 2 * kNumPoints; ++r)
+      for (int c = 0; c < 6; ++c) l_star[r][c] = L(r, c);
+  }
+
+  /// The rollout's start state: measured pixels and estimated depths.
+  void make_state(const FeatureFrame<float>& f, const std::array<float, kNumPoints>& Z, float (&x)[kStateDim]) const {
+    for (int i = 0; i < kNumPoints; ++i) {
+      x[2 * i] = f.uv[i](0);
+      x[2 * i + 1] = f.uv[i](1);
+      x[2 * kNumPoints + i] = Z[i];
+    }
+  }
+
+  template <int L>
+  void step(float (&x)[kStateDim][L], const float (&v)[6][L], float dt) const {
+    const bool use_current = l_case != InteractionCase::kDesired;
+    const bool use_desired = l_case == InteractionCase::kDesired || l_case == InteractionCase::kMean;
+    const bool estimated_depth = l_case == InteractionCase::kCurrent || l_case == InteractionCase::kMean;
+    const float w_cur = l_case == InteractionCase::kMean ? 0.5f : 1.0f;
+    const float w_des = l_case == InteractionCase::kMean ? 0.5f : 1.0f;
+    const float fu = cam_hat.fu, fv = cam_hat.fv, u0 = cam_hat.u0, v0 = cam_hat.v0;
+    const float fu_over_fv = fu / fv, fv_over_fu = fv / fu, inv_fu = 1.0f / fu, inv_fv = 1.0f / fv;
+    for (int i = 0; i < kNumPoints; ++i) {
+      float* xu = x[2 * i];
+      float* xv = x[2 * i + 1];
+      float* xz = x[2 * kNumPoints + i];
+      const float* lu = l_star[2 * i];
+      const float* lv = l_star[2 * i + 1];
+      for (int l = 0; l < L; ++l) {
+        const float vx = v[0][l], vy = v[1][l], vz = v[2][l], wx = v[3][l], wy = v[4][l], wz = v[5][l];
+        const float ub = xu[l] - u0, vb = xv[l] - v0, Z = xz[l];
+        float du = 0.0f, dv = 0.0f;
+        if (use_current) {
+          const float inv_z = 1.0f / (estimated_depth ? Z : z_star[i]);
+          du = -fu * inv_z * vx + ub * inv_z * vz + ub * vb * inv_fv * wx - (fu + ub * ub * inv_fu) * wy +
+               fu_over_fv * vb * wz;
+          dv = -fv * inv_z * vy + vb * inv_z * vz + (fv + vb * vb * inv_fv) * wx - ub * vb * inv_fu * wy -
+               fv_over_fu * ub * wz;
+          du *= w_cur;
+          dv *= w_cur;
+        }
+        if (use_desired) {
+          du += w_des * (lu[0] * vx + lu[1] * vy + lu[2] * vz + lu[3] * wx + lu[4] * wy + lu[5] * wz);
+          dv += w_des * (lv[0] * vx + lv[1] * vy + lv[2] * vz + lv[3] * wx + lv[4] * wy + lv[5] * wz);
+        }
+        // Depth by the 3D point model, X = x Z, Y = y Z from the predicted pixels.
+        const float X = ub * inv_fu * Z, Y = vb * inv_fv * Z;
+        const float dz = -vz - wx * Y + wy * X;
+        xu[l] += du * dt;
+        xv[l] += dv * dt;
+        xz[l] += dz * dt;
+      }
+    }
+  }
+
+  template <int L>
+  void cost(const float (&x)[kStateDim][L], float (&q)[L]) const {
+    const float w = cam_hat.width, h = cam_hat.height;
+    for (int l = 0; l < L; ++l) {
+      float sq = 0.0f;
+      bool out = false, deep = false;
+      for (int i = 0; i < kNumPoints; ++i) {
+        const float u = x[2 * i][l], v = x[2 * i + 1][l], Z = x[2 * kNumPoints + i][l];
+        const float eu = u - s_star[2 * i], ev = v - s_star[2 * i + 1];
+        sq += eu * eu + ev * ev;
+        out = out || !(u >= 0.0f && u <= w && v >= 0.0f && v <= h && Z > 0.0f);
+        deep = deep || Z > z_max;
+      }
+      q[l] = q_weight * sq + (visibility && out ? visibility_cost : 0.0f) + (deep ? z_max_cost : 0.0f);
+    }
+  }
+};
+
+}  // namespace mppi_vs::mppi

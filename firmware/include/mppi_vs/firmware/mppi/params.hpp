@@ -1,0 +1,50 @@
+// Parameters of the MPPI core (Section III-A; defaults of Table I).
+#pragma once
+
+#include <cstdint>
+#include <limits>
+
+#include "mppi_vs/firmware/status.hpp"
+#include "mppi_vs/model/math.hpp"
+#include "mppi_vs/model/types.hpp"
+
+namespace mppi_vs::mppi {
+
+/// Which cost weights a sample's perturbation at time t.
+enum class Weighting : std::uint8_t {
+  kWholeTrajectory = 0,  ///< S_k over the whole horizon (the author's code; default)
+  kCostToGo = 1,         ///< S_{t,k} from t onward (the paper's eq. 13 read literally)
+};
+
+struct MppiParams {
+  float lambda = 100.0f;  ///< inverse temperature
+  float nu = 1000.0f;     ///< exploration variance, only in the control cost
+  Vec6<float> sigma2 = (Vec6<float>() << 0.02f, 0.01f, 0.01f, 0.02f, 0.02f, 0.01f).finished();  ///< variance of du
+  Vec6<float> u_min = Vec6<float>::Constant(-std::numeric_limits<float>::infinity());  ///< g(v) bounds [m/s, rad/s]
+  Vec6<float> u_max = Vec6<float>::Constant(std::numeric_limits<float>::infinity());
+  float dt = 0.02f;  ///< control period and rollout step [s]
+  Weighting weighting = Weighting::kWholeTrajectory;
+  bool keep_nominal_sample = false;  ///< sample 0 uses du = 0
+  std::uint64_t seed = 1;
+
+  /// Symmetric bounds |v_i| <= v_max, |w_i| <= w_max.
+  void set_bounds(float v_max, float w_max) {
+    for (int i = 0; i < 6; ++i) {
+      u_max(i) = i < 3 ? v_max : w_max;
+      u_min(i) = -u_max(i);
+    }
+  }
+};
+
+inline Status validate(const MppiParams& p) {
+  if (!(p.lambda > 0.0f) || !dmath::is_finite(p.lambda)) return Status::kInvalidParameter;
+  if (!(p.nu >= 1.0f) || !dmath::is_finite(p.nu)) return Status::kInvalidParameter;
+  if (!(p.dt > 0.0f) || !dmath::is_finite(p.dt)) return Status::kInvalidParameter;
+  for (int i = 0; i < 6; ++i) {
+    if (!(p.sigma2(i) > 0.0f) || !dmath::is_finite(p.sigma2(i))) return Status::kInvalidParameter;
+    if (!(p.u_min(i) <= 0.0f) || !(p.u_max(i) >= 0.0f)) return Status::kInvalidParameter;  // NaN fails too
+  }
+  return Status::kOk;
+}
+
+}  // namespace mppi_vs::mppi

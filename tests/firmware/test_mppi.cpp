@@ -1,0 +1,355 @@
+// The MPPI core and its schemes against the independent reference MPPI of
+// mppi_reference.hpp, and the core's guarantees: determinism over seeds and
+// thread counts, bounds, bad input and parameters.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <limits>
+
+#include "mppi_reference.hpp"
+#include "mppi_vs/firmware/mppi/controller.hpp"
+#include "mppi_vs/firmware/mppi/ibvs_model.hpp"
+#include "mppi_vs/firmware/mppi/pbvs_model.hpp"
+#include "mppi_vs/model/interaction.hpp"
+#include "mppi_vs/platform/host/thread_pool.hpp"
+#include "test_support.hpp"
+
+using namespace mppi_vs;
+using namespace mppi_vs::mppi;
+
+namespace {
+constexpr int kK = 64, kT = 20;
+const Pose<double> kGoal = paper_desired_pose_1<double>();
+const Pose<double> kStart = pose_from_paper(0.1, -0.05, -1.0, 5.0, -8.0, 30.0);
+
+IbvsModel ibvs_model(InteractionCase c) {
+  IbvsModel m;
+  m.l_case = c;
+  m.set_target(test::target_at(kGoal));
+  return m;
+}
+
+// The reference IBVS rollout: eq. 16 with the interaction matrix of model/
+// in double, depths by eq. 3, cost q1 + 1e7 C1.
+test::ReferenceMppi reference_ibvs(const MppiParams& p, InteractionCase l_case) {
+  const auto cam = CameraIntrinsics<double>::paper();
+  const VisualTarget<double> target = make_target(kGoal, paper_object_points<double>(), cam);
+  auto f = [cam, target, l_case](const Eigen::VectorXd& x, const Eigen::VectorXd& v, double dt) {
+    Eigen::VectorXd next = x;
+    for (int i = 0; i < kNumPoints; ++i) {
+      const Vec2<double> uv(x(2 * i), x(2 * i + 1));
+      const double Z = x(8 + i), Zs = target.cP[static_cast<std::size_t>(i)](2);
+      const Vec2<double> uvs = target.uv[static_cast<std::size_t>(i)];
+      const bool estimated = l_case == InteractionCase::kCurrent || l_case == InteractionCase::kMean;
+      Mat<double, 2, 6> L = interaction_point_pixel(uv, estimated ? Z : Zs, cam);
+      if (l_case == InteractionCase::kDesired) L = interaction_point_pixel(uvs, Zs, cam);
+      if (l_case == InteractionCase::kMean) L = 0.5 * (L + interaction_point_pixel(uvs, Zs, cam));
+      next.segment<2>(2 * i) += L * v * dt;
+      const Vec3<double> P((uv(0) - cam.u0) / cam.fu * Z, (uv(1) - cam.v0) / cam.fv * Z, Z);
+      next(8 + i) += (interaction_point_3d(P) * v)(2) * dt;
+    }
+    return next;
+  };
+  auto q = [cam, target](const Eigen::VectorXd& x) {
+    double sq = 0.0;
+    bool out = false;
+    for (int i = 0; i < kNumPoints; ++i) {
+      const Vec2<double> uv(x(2 * i), x(2 * i + 1));
+      sq += (uv - target.uv[static_cast<std::size_t>(i)]).squaredNorm();
+      out = out || !(cam.in_image(uv) && x(8 + i) > 0.0);
+    }
+    return 2.5 * sq + (out ? 1e7 : 0.0);
+  };
+  return test::ReferenceMppi(kK, kT, p, f, q);
+}
+
+Eigen::VectorXd ibvs_state(const FeatureFrame<float>& f) {
+  Eigen::VectorXd x(12);
+  for (int i = 0; i < kNumPoints; ++i) {
+    x(2 * i) = f.uv[static_cast<std::size_t>(i)](0);
+    x(2 * i + 1) = f.uv[static_cast<std::size_t>(i)](1);
+    x(8 + i) = f.cP[static_cast<std::size_t>(i)](2);
+  }
+  return x;
+}
+
+// Runs three solves of the core and of the reference from the same state.
+double max_relative_gap(MppiParams p, InteractionCase c) {
+  MppiCore<IbvsModel, kK, kT> core;
+  EXPECT_EQ(core.configure(p, ibvs_model(c)), Status::kOk);
+  auto ref = reference_ibvs(p, c);
+  const Eigen::VectorXd x0d = ibvs_state(test::frame_at(kStart));
+  float x0[12];
+  for (int i = 0; i < 12; ++i) x0[i] = static_cast<float>(x0d(i));
+  double gap = 0.0;
+  for (int n = 0; n < 3; ++n) {
+    Vec6<float> u;
+    EXPECT_EQ(core.solve(x0, u), Status::kOk);
+    const Eigen::VectorXd want = ref.solve(x0d);
+    gap = std::max(gap, (u.cast<double>() - want).norm() / want.norm());
+  }
+  return gap;
+}
+}  // namespace
+
+TEST(MppiReference, IbvsAgreesWithReferenceAtPaperTemperature) {
+  for (int c = 0; c < 4; ++c) EXPECT_LT(max_relative_gap(MppiParams{}, static_cast<InteractionCase>(c)), 2e-3) << c;
+}
+
+// 3DVS and PBVS: the reference rolls out eq. 3 and eq. 16 with model/'s
+// interaction matrices in double; the core uses its float lane kernels.
+template <class Model>
+double max_gap_3d_scheme(const Model& model, MppiParams p, test::ReferenceMppi::Dynamics f,
+                         test::ReferenceMppi::Cost q, const Eigen::VectorXd& x0d) {
+  MppiCore<Model, kK, kT> core;
+  EXPECT_EQ(core.configure(p, model), Status::kOk);
+  test::ReferenceMppi ref(kK, kT, p, f, q);
+  float x0[Model::kStateDim];
+  for (int i = 0; i < Model::kStateDim; ++i) x0[i] = static_cast<float>(x0d(i));
+  double gap = 0.0;
+  for (int n = 0; n < 3; ++n) {
+    Vec6<float> u;
+    EXPECT_EQ(core.solve(x0, u), Status::kOk);
+    const Eigen::VectorXd want = ref.solve(x0d);
+    gap = std::max(gap, (u.cast<double>() - want).norm() / want.norm());
+  }
+  return gap;
+}
+
+Eigen::VectorXd points_step(const Eigen::VectorXd& x, const Eigen::VectorXd& v, double dt, int offset) {
+  Eigen::VectorXd next = x;
+  for (int i = 0; i < kNumPoints; ++i) {
+    const Vec3<double> P = x.segment<3>(offset + 3 * i);
+    next.segment<3>(offset + 3 * i) += interaction_point_3d(P) * v * dt;
+  }
+  return next;
+}
+
+Eigen::VectorXd pbvs_step(const Eigen::VectorXd& x, const Eigen::VectorXd& v, double dt) {
+  Eigen::VectorXd next = x;
+  const Pose<double> cdMc = pose_from_translation_thetau<double>(x.head<3>(), x.segment<3>(3));
+  Vec6<double> s_dot = interaction_pbvs(cdMc) * Vec6<double>(v);
+  next.head<6>() += s_dot * dt;
+  return next;
+}
+
+TEST(MppiReference, Dvs3dAndPbvsAgreeWithReference) {
+  const VisualTarget<double> target = make_target(kGoal, paper_object_points<double>(), CameraIntrinsics<double>::paper());
+  const auto frame = test::frame_at(kStart);
+  Eigen::VectorXd P0(12), Ps(12);
+  for (int i = 0; i < kNumPoints; ++i) {
+    P0.segment<3>(3 * i) = frame.cP[static_cast<std::size_t>(i)].cast<double>();
+    Ps.segment<3>(3 * i) = target.cP[static_cast<std::size_t>(i)];
+  }
+  const Pose<double> cdMc = kGoal.inverse() * kStart;
+  Eigen::VectorXd s0(6);
+  s0 << cdMc.t, thetau_from_rotation(cdMc.R);
+  MppiParams p;
+  p.lambda = 1e-2f;
+  Dvs3dModel m3;
+  m3.set_target(test::target_at(kGoal));
+  auto q3 = [Ps](const Eigen::VectorXd& x) { return 35.0 * (x - Ps).squaredNorm(); };
+  auto f3 = [](const Eigen::VectorXd& x, const Eigen::VectorXd& v, double dt) { return points_step(x, v, dt, 0); };
+  EXPECT_LT(max_gap_3d_scheme(m3, p, f3, q3, P0), 2e-3);
+
+  p.lambda = 1e-3f;
+  auto q_pbvs = [](const Eigen::VectorXd& x) { return 35.0 * x.head<6>().squaredNorm(); };
+  PbvsModel<PbvsVisibility::kNone> m_none;
+  m_none.set_target(test::target_at(kGoal), CameraIntrinsics<float>::paper());
+  EXPECT_LT(max_gap_3d_scheme(m_none, p, pbvs_step, q_pbvs, s0), 2e-3);
+
+  // eq. 17: the barrier on the normalized coordinates of the predicted points.
+  auto q17 = [target](const Eigen::VectorXd& x) {
+    const Pose<double> M = pose_from_translation_thetau<double>(x.head<3>(), x.segment<3>(3));
+    double barrier = 0.0;
+    for (int i = 0; i < kNumPoints; ++i) {
+      const Vec3<double> cP = M.inverse().apply(target.cP[static_cast<std::size_t>(i)]);
+      barrier += std::exp(-1e3 * (320.0 / 840.0 - std::abs(cP(0) / cP(2)))) +
+                 std::exp(-1e3 * (240.0 / 840.0 - std::abs(cP(1) / cP(2))));
+    }
+    return 35.0 * x.head<6>().squaredNorm() + 150.0 * barrier;
+  };
+  PbvsModel<PbvsVisibility::kEq17> m17;
+  m17.set_target(test::target_at(kGoal), CameraIntrinsics<float>::paper());
+  EXPECT_LT(max_gap_3d_scheme(m17, p, pbvs_step, q17, s0), 2e-3);
+
+  // eq. 18: the state augmented with the points.
+  Eigen::VectorXd x18(18);
+  x18 << s0, P0;
+  auto f18 = [](const Eigen::VectorXd& x, const Eigen::VectorXd& v, double dt) {
+    Eigen::VectorXd next = points_step(x, v, dt, 6);
+    next.head<6>() = pbvs_step(x.head<6>(), v, dt);
+    return next;
+  };
+  auto q18 = [Ps](const Eigen::VectorXd& x) {
+    return 35.0 * x.head<6>().squaredNorm() + 150.0 * (x.tail<12>() - Ps).squaredNorm();
+  };
+  PbvsModel<PbvsVisibility::kEq18> m18;
+  m18.set_target(test::target_at(kGoal), CameraIntrinsics<float>::paper());
+  EXPECT_LT(max_gap_3d_scheme(m18, p, f18, q18, x18), 2e-3);
+}
+
+TEST(MppiReference, IbvsAgreesWithReferenceWithSoftWeights) {
+  MppiParams p;
+  p.lambda = 1e6f;  // many samples share the weight: checks the averaging itself
+  EXPECT_LT(max_relative_gap(p, InteractionCase::kCurrent), 2e-4);
+  p.weighting = Weighting::kCostToGo;
+  EXPECT_LT(max_relative_gap(p, InteractionCase::kCurrent), 2e-4);
+  p.keep_nominal_sample = true;
+  p.set_bounds(0.5f, 0.3f);
+  EXPECT_LT(max_relative_gap(p, InteractionCase::kCurrent), 2e-4);
+}
+
+namespace {
+// A closed loop inside the test: the controller's own model plays the world,
+// so a run of many steps exercises the warm start and the step counter.
+template <class Executor>
+std::vector<Vec6<float>> closed_loop(int steps, Executor& ex, std::uint64_t seed = 7) {
+  MppiParams p;
+  p.seed = seed;
+  MppiController<IbvsModel, kK, kT, 4> c;
+  EXPECT_EQ(c.configure(p, ibvs_model(InteractionCase::kCurrent), CameraIntrinsics<float>::paper()), Status::kOk);
+  Pose<double> oMc = kStart;
+  EXPECT_EQ(c.reset(test::frame_at(oMc)), Status::kOk);
+  std::vector<Vec6<float>> out;
+  for (int k = 0; k < steps; ++k) {
+    Vec6<float> v;
+    EXPECT_EQ(c.step(test::frame_at(oMc), v, ex), Status::kOk);
+    out.push_back(v);
+    const Vec6<float> applied = saturate_twist_scaled<float>(v, 0.2f, 0.7f);
+    oMc = oMc * se3_exp<double>(applied.cast<double>(), 0.02);
+    c.observe_applied_twist(applied);
+  }
+  return out;
+}
+
+bool bit_identical(const std::vector<Vec6<float>>& a, const std::vector<Vec6<float>>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t k = 0; k < a.size(); ++k)
+    if (std::memcmp(a[k].data(), b[k].data(), sizeof(float) * 6) != 0) return false;
+  return true;
+}
+}  // namespace
+
+TEST(MppiDeterminism, SameSeedSameBitsOverAnEpisode) {
+  SerialExecutor serial;
+  const auto a = closed_loop(300, serial), b = closed_loop(300, serial);
+  EXPECT_TRUE(bit_identical(a, b));
+  const auto c = closed_loop(300, serial, 8);  // and the seed matters
+  EXPECT_FALSE(bit_identical(a, c));
+}
+
+TEST(MppiDeterminism, OneTwoAndFourThreadsGiveTheSameBits) {
+  SerialExecutor serial;
+  const auto ref = closed_loop(100, serial);
+  for (int threads : {1, 2, 3, 4}) {
+    platform::ThreadPool pool(threads);
+    EXPECT_TRUE(bit_identical(ref, closed_loop(100, pool))) << threads << " threads";
+  }
+}
+
+TEST(MppiCore, ControlBoundsHoldOnEveryComponent) {
+  MppiParams p;
+  p.set_bounds(0.5f, 0.3f);
+  p.sigma2 = Vec6<float>::Constant(4.0f);  // wild exploration, pushing every bound
+  MppiCore<IbvsModel, kK, kT> core;
+  ASSERT_EQ(core.configure(p, ibvs_model(InteractionCase::kCurrent)), Status::kOk);
+  float x0[12];
+  const Eigen::VectorXd x = ibvs_state(test::frame_at(kStart));
+  for (int i = 0; i < 12; ++i) x0[i] = static_cast<float>(x(i));
+  bool reached = false;
+  for (int n = 0; n < 50; ++n) {
+    Vec6<float> u;
+    ASSERT_EQ(core.solve(x0, u), Status::kOk);
+    for (int j = 0; j < 6; ++j) {
+      EXPECT_LE(std::abs(u(j)), j < 3 ? 0.5f : 0.3f);
+      reached = reached || std::abs(u(j)) == (j < 3 ? 0.5f : 0.3f);
+      for (int t = 0; t < kT; ++t) EXPECT_LE(std::abs(core.control(t, j)), j < 3 ? 0.5f : 0.3f);
+    }
+  }
+  EXPECT_TRUE(reached);  // the bounds were active, not just far away
+}
+
+TEST(MppiCore, InvalidParametersAreRejected) {
+  auto rejected = [](void (*spoil)(MppiParams&)) {
+    MppiParams p;
+    spoil(p);
+    MppiCore<IbvsModel, kK, kT> core;
+    return core.configure(p, ibvs_model(InteractionCase::kCurrent)) == Status::kInvalidParameter;
+  };
+  EXPECT_TRUE(rejected([](MppiParams& p) { p.lambda = 0.0f; }));
+  EXPECT_TRUE(rejected([](MppiParams& p) { p.lambda = std::numeric_limits<float>::quiet_NaN(); }));
+  EXPECT_TRUE(rejected([](MppiParams& p) { p.sigma2(2) = -0.01f; }));
+  EXPECT_TRUE(rejected([](MppiParams& p) { p.nu = 0.5f; }));
+  EXPECT_TRUE(rejected([](MppiParams& p) { p.dt = 0.0f; }));
+  EXPECT_TRUE(rejected([](MppiParams& p) {
+    p.u_min(0) = 0.1f;  // v_min > 0: zero velocity outside the bounds
+    p.u_max(0) = 0.2f;
+  }));
+  EXPECT_TRUE(rejected([](MppiParams& p) { p.u_max(4) = -1.0f; }));
+}
+
+TEST(MppiCore, BadStateOrUnconfiguredGivesZero) {
+  MppiCore<IbvsModel, kK, kT> core;
+  float x0[12] = {};
+  Vec6<float> u = Vec6<float>::Constant(1.0f);
+  EXPECT_EQ(core.solve(x0, u), Status::kInvalidParameter);
+  EXPECT_EQ(u.norm(), 0.0f);
+  ASSERT_EQ(core.configure(MppiParams{}, ibvs_model(InteractionCase::kCurrent)), Status::kOk);
+  const Eigen::VectorXd x = ibvs_state(test::frame_at(kStart));
+  for (int i = 0; i < 12; ++i) x0[i] = static_cast<float>(x(i));
+  x0[3] = std::numeric_limits<float>::quiet_NaN();
+  u.setConstant(1.0f);
+  EXPECT_EQ(core.solve(x0, u), Status::kNonFiniteInput);
+  EXPECT_EQ(u.norm(), 0.0f);
+  // Depth zero: every rollout divides by zero; no NaN may come out.
+  for (int i = 0; i < 12; ++i) x0[i] = static_cast<float>(x(i));
+  for (int i = 8; i < 12; ++i) x0[i] = 0.0f;
+  u.setConstant(1.0f);
+  const Status s = core.solve(x0, u);
+  EXPECT_TRUE(s == Status::kOk || s == Status::kNoValidSample);
+  EXPECT_TRUE(all_finite(u));
+}
+
+TEST(MppiCore, TooManyWorkersIsAStatus) {
+  MppiCore<IbvsModel, kK, kT, 2> core;
+  ASSERT_EQ(core.configure(MppiParams{}, ibvs_model(InteractionCase::kCurrent)), Status::kOk);
+  platform::ThreadPool pool(3);
+  float x0[12];
+  const Eigen::VectorXd x = ibvs_state(test::frame_at(kStart));
+  for (int i = 0; i < 12; ++i) x0[i] = static_cast<float>(x(i));
+  Vec6<float> u;
+  EXPECT_EQ(core.solve(x0, u, pool), Status::kTooManyWorkers);
+  EXPECT_EQ(u.norm(), 0.0f);
+}
+
+TEST(GaussianLanes, MatchesDoubleBoxMullerAndIsStandardNormal) {
+  // The same uniforms through libm's log/sin/cos in double: a second method.
+  GaussianLanes<8> g;
+  g.seed(3, 5, 0);
+  double sum = 0.0, sum_sq = 0.0;
+  int n = 0;
+  GaussianLanes<8> g2 = g;  // lanes seeded from the streams of samples 0..7 at step 5
+  for (int i = 0; i < 20000; ++i) {
+    const GaussianLanes<8> before = g2;
+    float z0[8], z1[8];
+    g2.next_pair(z0, z1);
+    for (int l = 0; l < 8; ++l) {
+      // Recompute lane l's draw from its state before the step.
+      std::uint64_t x = before.s0[l];
+      const std::uint64_t y = before.s1[l];
+      x ^= x << 23;
+      const std::uint64_t r = (x ^ y ^ (x >> 17) ^ (y >> 26)) + y;
+      const double u1 = static_cast<double>(static_cast<std::uint32_t>(r >> 40) + 1u) * 0x1.0p-24;
+      const double a = 2.0 * M_PI * static_cast<double>((r >> 16) & 0xFFFFFFu) * 0x1.0p-24;
+      const double rad = std::sqrt(-2.0 * std::log(u1));
+      ASSERT_NEAR(z0[l], rad * std::cos(a), 2e-6 * (1.0 + rad));
+      ASSERT_NEAR(z1[l], rad * std::sin(a), 2e-6 * (1.0 + rad));
+      sum += static_cast<double>(z0[l]) + static_cast<double>(z1[l]);
+      sum_sq += static_cast<double>(z0[l] * z0[l]) + static_cast<double>(z1[l] * z1[l]);
+      n += 2;
+    }
+  }
+  EXPECT_NEAR(sum / n, 0.0, 0.01);           // 320000 draws: std of the mean 0.0018
+  EXPECT_NEAR(sum_sq / n, 1.0, 0.01);        // std of the variance estimate 0.0025
+}
