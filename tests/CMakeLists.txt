@@ -18,7 +18,8 @@ target_link_libraries(test_firmware PRIVATE mppi_vs_platform)
 target_link_libraries(test_firmware PRIVATE mppi_vs_firmware)
 
 if(MPPI_VS_BUILD_SIM)
-  mppi_vs_add_test(test_sim_host sim_host/test_robot_sim.cpp sim_host/test_paper_tasks.cpp)
+  mppi_vs_add_test(test_sim_host sim_host/test_robot_sim.cpp sim_host/test_paper_tasks.cpp
+    sim_host/test_mppi_tasks.cpp)
   target_link_libraries(test_sim_host PRIVATE mppi_vs_sim)
   add_subdirectory(cli)
 endif()

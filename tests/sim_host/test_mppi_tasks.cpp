@@ -1,0 +1,82 @@
+// MPPI schemes in the simulated world: the control bounds hold over a whole
+// episode, unconstrained MPPI-PBVS loses a point on task #15 where eq. 17
+// keeps them all, and the episode is bit-identical across runs and threads.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "mppi_vs/sim/episode.hpp"
+
+using namespace mppi_vs;
+using namespace mppi_vs::sim;
+
+namespace {
+const double kTask45[6] = {0.115, -0.197, -1.311, 1.67, -19.58, -109.34};
+const double kTask15[6] = {0.74, 0.29, -1.13, 38.69, -11.09, -95.65};
+
+TaskSpec mppi_task(Scheme s, const double (&p)[6], int K, int T, double duration) {
+  TaskSpec t;
+  t.scheme = s;
+  t.oMc_init = pose_from_paper(p[0], p[1], p[2], p[3], p[4], p[5]);
+  t.oMc_desired = paper_desired_pose_1<double>();
+  t.duration_s = duration;
+  t.mppi.samples = K;
+  t.mppi.horizon = T;
+  t.mppi.threads = 2;
+  return t;
+}
+
+EpisodeResult run(const TaskSpec& t, std::vector<TrajectorySample>* traj = nullptr) {
+  std::string err;
+  const auto r = run_episode(t, traj, &err);
+  EXPECT_TRUE(r.has_value()) << err;
+  return r.value_or(EpisodeResult{});
+}
+}  // namespace
+
+TEST(MppiTasks, ControlBoundsHoldOnEveryStep) {
+  TaskSpec t = mppi_task(Scheme::kMppiIbvs, kTask45, 128, 64, 10.0);
+  t.mppi.v_max = 0.5;
+  t.mppi.w_max = 0.3;
+  std::vector<TrajectorySample> traj;
+  run(t, &traj);
+  ASSERT_EQ(traj.size(), 500u);
+  bool at_bound = false;
+  for (const auto& s : traj)
+    for (int j = 0; j < 6; ++j) {
+      const float bound = j < 3 ? 0.5f : 0.3f;  // the controller's bounds are floats
+      const float v = static_cast<float>(s.v_c(j));
+      ASSERT_LE(std::abs(v), bound) << "t=" << s.t << " component " << j;
+      at_bound = at_bound || std::abs(v) == bound;
+    }
+  EXPECT_TRUE(at_bound);
+}
+
+TEST(MppiTasks, UnconstrainedPbvsLosesAPointWhereEq17KeepsThem) {
+  TaskSpec none = mppi_task(Scheme::kMppiPbvs, kTask15, 2000, 175, 8.0);
+  const EpisodeResult lost = run(none);
+  EXPECT_TRUE(lost.p_out);
+  TaskSpec eq17 = none;
+  eq17.mppi.visibility = mppi::PbvsVisibility::kEq17;
+  std::vector<TrajectorySample> traj;
+  const EpisodeResult kept = run(eq17, &traj);
+  EXPECT_FALSE(kept.p_out);
+  ASSERT_FALSE(traj.empty());
+  EXPECT_LT(traj.back().feature_error, 0.5 * traj.front().feature_error);  // and it makes progress
+}
+
+TEST(MppiTasks, EpisodeIsBitIdenticalAcrossRunsAndThreadCounts) {
+  TaskSpec t = mppi_task(Scheme::kMppiIbvs, kTask15, 128, 64, 4.0);
+  t.mppi.threads = 1;
+  std::vector<TrajectorySample> a, b, c;
+  run(t, &a);
+  run(t, &b);
+  t.mppi.threads = 2;
+  run(t, &c);
+  ASSERT_EQ(a.size(), b.size());
+  ASSERT_EQ(a.size(), c.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(std::memcmp(a[k].v_c.data(), b[k].v_c.data(), sizeof(double) * 6), 0) << k;
+    EXPECT_EQ(std::memcmp(a[k].v_c.data(), c[k].v_c.data(), sizeof(double) * 6), 0) << k;
+  }
+}
