@@ -31,7 +31,7 @@ IbvsModel ibvs_model(InteractionCase c) {
 
 // The reference IBVS rollout: eq. 16 with the interaction matrix of model/
 // in double, depths by eq. 3, cost q1 + 1e7 C1.
-test::ReferenceMppi reference_ibvs(const MppiParams& p, InteractionCase l_case) {
+std::pair<test::ReferenceMppi::Dynamics, test::ReferenceMppi::Cost> reference_ibvs(InteractionCase l_case) {
   const auto cam = CameraIntrinsics<double>::paper();
   const VisualTarget<double> target = make_target(kGoal, paper_object_points<double>(), cam);
   auto f = [cam, target, l_case](const Eigen::VectorXd& x, const Eigen::VectorXd& v, double dt) {
@@ -60,7 +60,7 @@ test::ReferenceMppi reference_ibvs(const MppiParams& p, InteractionCase l_case) 
     }
     return 2.5 * sq + (out ? 1e7 : 0.0);
   };
-  return test::ReferenceMppi(kK, kT, p, f, q);
+  return {f, q};
 }
 
 Eigen::VectorXd ibvs_state(const FeatureFrame<float>& f) {
@@ -73,34 +73,13 @@ Eigen::VectorXd ibvs_state(const FeatureFrame<float>& f) {
   return x;
 }
 
-// Runs three solves of the core and of the reference from the same state.
-double max_relative_gap(MppiParams p, InteractionCase c) {
-  MppiCore<IbvsModel, kK, kT> core;
-  EXPECT_EQ(core.configure(p, ibvs_model(c)), Status::kOk);
-  auto ref = reference_ibvs(p, c);
-  const Eigen::VectorXd x0d = ibvs_state(test::frame_at(kStart));
-  float x0[12];
-  for (int i = 0; i < 12; ++i) x0[i] = static_cast<float>(x0d(i));
-  double gap = 0.0;
-  for (int n = 0; n < 3; ++n) {
-    Vec6<float> u;
-    EXPECT_EQ(core.solve(x0, u), Status::kOk);
-    const Eigen::VectorXd want = ref.solve(x0d);
-    gap = std::max(gap, (u.cast<double>() - want).norm() / want.norm());
-  }
-  return gap;
-}
 }  // namespace
-
-TEST(MppiReference, IbvsAgreesWithReferenceAtPaperTemperature) {
-  for (int c = 0; c < 4; ++c) EXPECT_LT(max_relative_gap(MppiParams{}, static_cast<InteractionCase>(c)), 2e-3) << c;
-}
 
 // 3DVS and PBVS: the reference rolls out eq. 3 and eq. 16 with model/'s
 // interaction matrices in double; the core uses its float lane kernels.
 template <class Model>
-double max_gap_3d_scheme(const Model& model, MppiParams p, test::ReferenceMppi::Dynamics f,
-                         test::ReferenceMppi::Cost q, const Eigen::VectorXd& x0d) {
+double max_gap_against_reference(const Model& model, MppiParams p, test::ReferenceMppi::Dynamics f,
+                                 test::ReferenceMppi::Cost q, const Eigen::VectorXd& x0d) {
   MppiCore<Model, kK, kT> core;
   EXPECT_EQ(core.configure(p, model), Status::kOk);
   test::ReferenceMppi ref(kK, kT, p, f, q);
@@ -134,7 +113,8 @@ Eigen::VectorXd pbvs_step(const Eigen::VectorXd& x, const Eigen::VectorXd& v, do
 }
 
 TEST(MppiReference, Dvs3dAndPbvsAgreeWithReference) {
-  const VisualTarget<double> target = make_target(kGoal, paper_object_points<double>(), CameraIntrinsics<double>::paper());
+  const VisualTarget<double> target =
+      make_target(kGoal, paper_object_points<double>(), CameraIntrinsics<double>::paper());
   const auto frame = test::frame_at(kStart);
   Eigen::VectorXd P0(12), Ps(12);
   for (int i = 0; i < kNumPoints; ++i) {
@@ -150,13 +130,13 @@ TEST(MppiReference, Dvs3dAndPbvsAgreeWithReference) {
   m3.set_target(test::target_at(kGoal));
   auto q3 = [Ps](const Eigen::VectorXd& x) { return 35.0 * (x - Ps).squaredNorm(); };
   auto f3 = [](const Eigen::VectorXd& x, const Eigen::VectorXd& v, double dt) { return points_step(x, v, dt, 0); };
-  EXPECT_LT(max_gap_3d_scheme(m3, p, f3, q3, P0), 2e-3);
+  EXPECT_LT(max_gap_against_reference(m3, p, f3, q3, P0), 2e-3);
 
   p.lambda = 1e-3f;
   auto q_pbvs = [](const Eigen::VectorXd& x) { return 35.0 * x.head<6>().squaredNorm(); };
   PbvsModel<PbvsVisibility::kNone> m_none;
   m_none.set_target(test::target_at(kGoal), CameraIntrinsics<float>::paper());
-  EXPECT_LT(max_gap_3d_scheme(m_none, p, pbvs_step, q_pbvs, s0), 2e-3);
+  EXPECT_LT(max_gap_against_reference(m_none, p, pbvs_step, q_pbvs, s0), 2e-3);
 
   // eq. 17: the barrier on the normalized coordinates of the predicted points.
   auto q17 = [target](const Eigen::VectorXd& x) {
@@ -171,7 +151,7 @@ TEST(MppiReference, Dvs3dAndPbvsAgreeWithReference) {
   };
   PbvsModel<PbvsVisibility::kEq17> m17;
   m17.set_target(test::target_at(kGoal), CameraIntrinsics<float>::paper());
-  EXPECT_LT(max_gap_3d_scheme(m17, p, pbvs_step, q17, s0), 2e-3);
+  EXPECT_LT(max_gap_against_reference(m17, p, pbvs_step, q17, s0), 2e-3);
 
   // eq. 18: the state augmented with the points.
   Eigen::VectorXd x18(18);
@@ -186,7 +166,16 @@ TEST(MppiReference, Dvs3dAndPbvsAgreeWithReference) {
   };
   PbvsModel<PbvsVisibility::kEq18> m18;
   m18.set_target(test::target_at(kGoal), CameraIntrinsics<float>::paper());
-  EXPECT_LT(max_gap_3d_scheme(m18, p, f18, q18, x18), 2e-3);
+  EXPECT_LT(max_gap_against_reference(m18, p, f18, q18, x18), 2e-3);
+}
+
+double max_relative_gap(const MppiParams& p, InteractionCase c) {
+  const auto [f, q] = reference_ibvs(c);
+  return max_gap_against_reference(ibvs_model(c), p, f, q, ibvs_state(test::frame_at(kStart)));
+}
+
+TEST(MppiReference, IbvsAgreesWithReferenceAtPaperTemperature) {
+  for (int c = 0; c < 4; ++c) EXPECT_LT(max_relative_gap(MppiParams{}, static_cast<InteractionCase>(c)), 2e-3) << c;
 }
 
 TEST(MppiReference, IbvsAgreesWithReferenceWithSoftWeights) {
@@ -350,6 +339,6 @@ TEST(GaussianLanes, MatchesDoubleBoxMullerAndIsStandardNormal) {
       n += 2;
     }
   }
-  EXPECT_NEAR(sum / n, 0.0, 0.01);           // 320000 draws: std of the mean 0.0018
-  EXPECT_NEAR(sum_sq / n, 1.0, 0.01);        // std of the variance estimate 0.0025
+  EXPECT_NEAR(sum / n, 0.0, 0.01);     // 320000 draws: std of the mean 0.0018
+  EXPECT_NEAR(sum_sq / n, 1.0, 0.01);  // std of the variance estimate 0.0025
 }

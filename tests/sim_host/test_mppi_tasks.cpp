@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "mppi_vs/sim/episode.hpp"
+#include "sim_test_support.hpp"
 
 using namespace mppi_vs;
 using namespace mppi_vs::sim;
@@ -26,12 +27,7 @@ TaskSpec mppi_task(Scheme s, const double (&p)[6], int K, int T, double duration
   return t;
 }
 
-EpisodeResult run(const TaskSpec& t, std::vector<TrajectorySample>* traj = nullptr) {
-  std::string err;
-  const auto r = run_episode(t, traj, &err);
-  EXPECT_TRUE(r.has_value()) << err;
-  return r.value_or(EpisodeResult{});
-}
+using test::run_task;
 }  // namespace
 
 TEST(MppiTasks, ControlBoundsHoldOnEveryStep) {
@@ -39,7 +35,7 @@ TEST(MppiTasks, ControlBoundsHoldOnEveryStep) {
   t.mppi.v_max = 0.5;
   t.mppi.w_max = 0.3;
   std::vector<TrajectorySample> traj;
-  run(t, &traj);
+  run_task(t, &traj);
   ASSERT_EQ(traj.size(), 500u);
   bool at_bound = false;
   for (const auto& s : traj)
@@ -54,12 +50,12 @@ TEST(MppiTasks, ControlBoundsHoldOnEveryStep) {
 
 TEST(MppiTasks, UnconstrainedPbvsLosesAPointWhereEq17KeepsThem) {
   TaskSpec none = mppi_task(Scheme::kMppiPbvs, kTask15, 2000, 175, 8.0);
-  const EpisodeResult lost = run(none);
+  const EpisodeResult lost = run_task(none);
   EXPECT_TRUE(lost.p_out);
   TaskSpec eq17 = none;
   eq17.mppi.visibility = mppi::PbvsVisibility::kEq17;
   std::vector<TrajectorySample> traj;
-  const EpisodeResult kept = run(eq17, &traj);
+  const EpisodeResult kept = run_task(eq17, &traj);
   EXPECT_FALSE(kept.p_out);
   ASSERT_FALSE(traj.empty());
   EXPECT_LT(traj.back().feature_error, 0.5 * traj.front().feature_error);  // and it makes progress
@@ -69,10 +65,10 @@ TEST(MppiTasks, EpisodeIsBitIdenticalAcrossRunsAndThreadCounts) {
   TaskSpec t = mppi_task(Scheme::kMppiIbvs, kTask15, 128, 64, 4.0);
   t.mppi.threads = 1;
   std::vector<TrajectorySample> a, b, c;
-  run(t, &a);
-  run(t, &b);
+  run_task(t, &a);
+  run_task(t, &b);
   t.mppi.threads = 2;
-  run(t, &c);
+  run_task(t, &c);
   ASSERT_EQ(a.size(), b.size());
   ASSERT_EQ(a.size(), c.size());
   for (std::size_t k = 0; k < a.size(); ++k) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "mppi_vs/sim/episode.hpp"
+#include "sim_test_support.hpp"
 
 using namespace mppi_vs;
 using namespace mppi_vs::sim;
@@ -24,16 +25,11 @@ TaskSpec task(Scheme s, const double (&p)[6]) {
   return t;
 }
 
-EpisodeResult run(const TaskSpec& t, std::vector<TrajectorySample>* traj = nullptr) {
-  std::string err;
-  const auto r = run_episode(t, traj, &err);
-  EXPECT_TRUE(r.has_value()) << err;
-  return r.value_or(EpisodeResult{});
-}
+using test::run_task;
 }  // namespace
 
 TEST(PaperTasks, CIbvsCase0ConvergesOnTask113) {
-  const EpisodeResult r = run(task(Scheme::kClassicalIbvs, kTask113));
+  const EpisodeResult r = run_task(task(Scheme::kClassicalIbvs, kTask113));
   EXPECT_TRUE(r.converged);
   ASSERT_TRUE(r.convergence_time_s.has_value());
   EXPECT_LT(*r.convergence_time_s, 60.0);
@@ -43,7 +39,7 @@ TEST(PaperTasks, CIbvsCase0ConvergesOnTask113) {
 
 TEST(PaperTasks, CIbvsCase0HitsTheQ2LimitOnTask45) {
   std::vector<TrajectorySample> traj;
-  const EpisodeResult r = run(task(Scheme::kClassicalIbvs, kTask45), &traj);
+  const EpisodeResult r = run_task(task(Scheme::kClassicalIbvs, kTask45), &traj);
   EXPECT_TRUE(r.r_jl);
   EXPECT_FALSE(r.success);
   ASSERT_FALSE(traj.empty());
@@ -60,7 +56,7 @@ TEST(PaperTasks, CIbvsCase0HitsTheQ2LimitOnTask45) {
 
 TEST(PaperTasks, CPbvsConvergesOnTasks113_45_15) {
   for (const auto* p : {&kTask113, &kTask45, &kTask15}) {
-    const EpisodeResult r = run(task(Scheme::kClassicalPbvs, *p));
+    const EpisodeResult r = run_task(task(Scheme::kClassicalPbvs, *p));
     EXPECT_TRUE(r.converged) << (*p)[0];
     EXPECT_TRUE(r.success) << (*p)[0];
     EXPECT_LT(r.final_translation_error_m, 1e-3);
@@ -70,7 +66,7 @@ TEST(PaperTasks, CPbvsConvergesOnTasks113_45_15) {
 TEST(PaperTasks, CIbvsRetreatsAndStopsOnQ2For155DegRotation) {
   const double rot155[6] = {0.0, 0.0, -0.75, 0.0, 0.0, 155.0};
   std::vector<TrajectorySample> traj;
-  const EpisodeResult r = run(task(Scheme::kClassicalIbvs, rot155), &traj);
+  const EpisodeResult r = run_task(task(Scheme::kClassicalIbvs, rot155), &traj);
   EXPECT_TRUE(r.r_jl);
   EXPECT_FALSE(r.success);
   ASSERT_FALSE(traj.empty());
