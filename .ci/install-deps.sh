@@ -1,7 +1,13 @@
 #!/usr/bin/env bash
-# Installs what the host build needs, from Debian's packages. Idempotent.
+# Installs what the builds need, from Debian's packages. Idempotent.
+#   bash .ci/install-deps.sh          host build (cmake, g++, Eigen, GoogleTest, Benchmark)
+#   bash .ci/install-deps.sh --cross  also the Cortex-M7 and aarch64 cross compilers and QEMU
 set -euo pipefail
 packages=(cmake ninja-build g++ libeigen3-dev libgtest-dev googletest libbenchmark-dev)
+if [ "${1:-}" = "--cross" ]; then
+  packages+=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib picolibc-arm-none-eabi
+             qemu-system-arm qemu-user crossbuild-essential-arm64)
+fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

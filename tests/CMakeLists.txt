@@ -1,11 +1,18 @@
-find_package(GTest REQUIRED)
+if(CMAKE_CROSSCOMPILING)
+  # Debian ships GoogleTest as sources: build them with the cross compiler.
+  set(INSTALL_GTEST OFF CACHE BOOL "" FORCE)
+  set(BUILD_GMOCK OFF CACHE BOOL "" FORCE)
+  add_subdirectory(/usr/src/googletest ${CMAKE_BINARY_DIR}/googletest EXCLUDE_FROM_ALL)
+else()
+  find_package(GTest REQUIRED)
+endif()
 include(GoogleTest)
 
 # One test binary per layer, mirroring the sources.
 function(mppi_vs_add_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE GTest::gtest_main mppi_vs_warnings)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120)
 endfunction()
 
 mppi_vs_add_test(test_model
@@ -17,9 +24,14 @@ mppi_vs_add_test(test_firmware firmware/test_classical.cpp firmware/test_no_allo
 target_link_libraries(test_firmware PRIVATE mppi_vs_platform)
 target_link_libraries(test_firmware PRIVATE mppi_vs_firmware)
 
+mppi_vs_add_test(test_platform platform/test_scenario.cpp)
+target_link_libraries(test_platform PRIVATE mppi_vs_platform)
+
 if(MPPI_VS_BUILD_SIM)
   mppi_vs_add_test(test_sim_host sim_host/test_robot_sim.cpp sim_host/test_paper_tasks.cpp
-    sim_host/test_mppi_tasks.cpp)
+    sim_host/test_mppi_tasks.cpp sim_host/test_scenario_table.cpp)
   target_link_libraries(test_sim_host PRIVATE mppi_vs_sim)
+  target_compile_definitions(test_sim_host PRIVATE
+    MPPI_VS_SCENARIO_TABLE="${PROJECT_SOURCE_DIR}/platform/include/mppi_vs/platform/scenario/task113.inc")
   add_subdirectory(cli)
 endif()

@@ -5,9 +5,11 @@
 // All storage is inside the object; nothing is allocated. The K x T x 6
 // noise is never stored: pass 1 rolls out each block of kLanes samples
 // from its own random streams and keeps only the K costs; pass 2
-// regenerates the same noise and accumulates the weighted perturbations
-// into one O(T) accumulator per worker, in 64-bit fixed point, so that the
-// sum is exact and the same for any number of workers or order of samples.
+// regenerates the same noise and accumulates the weighted perturbations:
+// each block sums its lanes in float, in lane order, then adds that sum to
+// one O(T) accumulator per worker in 64-bit fixed point. Integer addition is
+// exact, so the result is the same for any number of workers and any order
+// of blocks.
 //
 // Model requirements (all per block of L lanes, one lane per sample):
 //   static constexpr int kStateDim;
@@ -102,7 +104,14 @@ class MppiCore {
  private:
   static constexpr float kFixedScale = 0x1.0p40f;  // fixed point: 2^-40 resolution
 
-  static std::int64_t to_fixed(float x) { return static_cast<std::int64_t>(x * kFixedScale); }
+  // Saturates at +-2^22 (2^62 in fixed point), so that K / kLanes block sums
+  // can never overflow; NaN maps to 0.
+  static std::int64_t to_fixed(float x) {
+    constexpr float kLimit = 0x1.0p22f;
+    if (!(x == x)) return 0;
+    const float c = x > kLimit ? kLimit : (x < -kLimit ? -kLimit : x);
+    return static_cast<std::int64_t>(c * kFixedScale);
+  }
   static float clamp(float x, float lo, float hi) { return x < lo ? lo : (x > hi ? hi : x); }
 
   void clear_accumulators() {
@@ -218,17 +227,28 @@ class MppiCore {
     GaussianLanes<kLanes> g;
     g.seed(params_.seed, step_, static_cast<std::uint64_t>(b) * kLanes);
     const float inv_lambda = 1.0f / params_.lambda;
-    float weight[kLanes];
+    float weight[kLanes] = {};
+    float weight_sum = 0.0f;
     for (int t = 0; t < T; ++t) {
       float du[6][kLanes];
       draw_noise(g, b, du);
-      for (int l = 0; l < kLanes; ++l) {
-        const int k = b * kLanes + l;
-        const float s = k >= K ? std::numeric_limits<float>::infinity()
-                               : (params_.weighting == Weighting::kCostToGo ? sanitize(c[t][l]) : cost_[k]);
-        if (t == 0 || params_.weighting == Weighting::kCostToGo) weight[l] = dmath::exp(-(s - min_[t]) * inv_lambda);
-        den_[w][t] += to_fixed(weight[l]);
-        for (int j = 0; j < 6; ++j) num_[w][t][j] += to_fixed(weight[l] * du[j][l]);
+      if (t == 0 || params_.weighting == Weighting::kCostToGo) {
+        weight_sum = 0.0f;
+        for (int l = 0; l < kLanes; ++l) {
+          const int k = b * kLanes + l;
+          const float s = k >= K ? std::numeric_limits<float>::infinity()
+                                 : (params_.weighting == Weighting::kCostToGo ? sanitize(c[t][l]) : cost_[k]);
+          weight[l] = dmath::exp(-(s - min_[t]) * inv_lambda);
+          weight_sum += weight[l];
+        }
+      }
+      // The block's sum in lane order (fixed, so deterministic), then one
+      // exact fixed-point addition per block.
+      den_[w][t] += to_fixed(weight_sum);
+      for (int j = 0; j < 6; ++j) {
+        float block_sum = 0.0f;
+        for (int l = 0; l < kLanes; ++l) block_sum += weight[l] * du[j][l];
+        num_[w][t][j] += to_fixed(block_sum);
       }
     }
   }

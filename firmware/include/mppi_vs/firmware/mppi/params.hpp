@@ -41,8 +41,8 @@ inline Status validate(const MppiParams& p) {
   if (!(p.nu >= 1.0f) || !dmath::is_finite(p.nu)) return Status::kInvalidParameter;
   if (!(p.dt > 0.0f) || !dmath::is_finite(p.dt)) return Status::kInvalidParameter;
   for (int i = 0; i < 6; ++i) {
-    if (!(p.sigma2(i) > 0.0f) || !dmath::is_finite(p.sigma2(i))) return Status::kInvalidParameter;
-    if (!(p.u_min(i) <= 0.0f) || !(p.u_max(i) >= 0.0f)) return Status::kInvalidParameter;  // NaN fails too
+    if (!(p.sigma2(i) > 0.0f) || !(p.sigma2(i) <= 1e4f)) return Status::kInvalidParameter;  // sigma <= 100
+    if (!(p.u_min(i) <= 0.0f) || !(p.u_max(i) >= 0.0f)) return Status::kInvalidParameter;   // NaN fails too
   }
   return Status::kOk;
 }

@@ -1,0 +1,43 @@
+# The board side of the platform: startup, linker scripts, and the firmware
+# images that run under QEMU's mps2-an500 (Cortex-M7).
+add_library(mppi_vs_board_startup OBJECT startup.cpp)
+target_link_libraries(mppi_vs_board_startup PRIVATE mppi_vs_firmware_flags)
+
+# Link-time proof of no heap: every allocation function is wrapped and no
+# __wrap_ symbol exists, so any reference to them fails the link.
+set(MPPI_VS_NO_HEAP_LINK
+    -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free,--wrap=aligned_alloc,--wrap=memalign
+    -Wl,--wrap=_Znwj,--wrap=_Znaj,--wrap=_ZdlPv,--wrap=_ZdaPv,--wrap=_ZdlPvj,--wrap=_ZdaPvj)
+
+function(mppi_vs_add_image name linker_script)
+  add_executable(${name} scenario_image.cpp $<TARGET_OBJECTS:mppi_vs_board_startup>)
+  set_target_properties(${name} PROPERTIES SUFFIX ".elf")
+  target_compile_definitions(${name} PRIVATE ${ARGN})
+  target_compile_options(${name} PRIVATE -fstack-usage)
+  target_link_libraries(${name} PRIVATE mppi_vs_platform mppi_vs_firmware_flags)
+  target_link_options(${name} PRIVATE -T${CMAKE_CURRENT_SOURCE_DIR}/${linker_script} ${MPPI_VS_NO_HEAP_LINK}
+                      -Wl,--print-memory-usage -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/${name}.map)
+  add_test(NAME board.${name} COMMAND ${name})
+  set_tests_properties(board.${name} PROPERTIES PASS_REGULAR_EXPRESSION "MATCH" FAIL_REGULAR_EXPRESSION "MISMATCH;FAULT")
+endfunction()
+
+mppi_vs_add_image(mppi_vs_image_embedded mps2_an500_budget.ld)
+mppi_vs_add_image(mppi_vs_image_paper mps2_an500_full.ld MPPI_VS_IMAGE_PAPER)
+
+# The proof works: an object that calls malloc must not link with the same flags.
+add_executable(no_heap_canary EXCLUDE_FROM_ALL no_heap_canary.cpp $<TARGET_OBJECTS:mppi_vs_board_startup>)
+target_link_options(no_heap_canary PRIVATE -T${CMAKE_CURRENT_SOURCE_DIR}/mps2_an500_budget.ld ${MPPI_VS_NO_HEAP_LINK})
+add_test(NAME board.no_heap_link_fails_on_malloc
+         COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target no_heap_canary)
+set_tests_properties(board.no_heap_link_fails_on_malloc PROPERTIES
+  PASS_REGULAR_EXPRESSION "undefined reference to .__wrap_malloc")
+add_test(NAME board.images_reference_no_allocator
+         COMMAND sh -c "! ${CMAKE_NM} \"$0\" \"$1\" | grep -E ' (U|T) (malloc|free|calloc|realloc|_Znwj|_Znaj)$'"
+                 $<TARGET_FILE:mppi_vs_image_embedded> $<TARGET_FILE:mppi_vs_image_paper>)
+
+# The cross-target check: needs the host-release, aarch64 and m7 preset builds.
+option(MPPI_VS_CROSS_HASH_CHECK "Compare the command hashes of the x86-64, aarch64 and M7 builds" OFF)
+if(MPPI_VS_CROSS_HASH_CHECK)
+  add_test(NAME board.hashes_identical_on_x86_64_aarch64_m7 COMMAND bash ${PROJECT_SOURCE_DIR}/.ci/compare-hashes.sh)
+  set_tests_properties(board.hashes_identical_on_x86_64_aarch64_m7 PROPERTIES DEPENDS "board.mppi_vs_image_embedded;board.mppi_vs_image_paper")
+endif()

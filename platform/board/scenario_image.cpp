@@ -1,0 +1,82 @@
+// The firmware image: runs the MPPI-IBVS CASE #0 control loop on the board
+// over the built-in scenario (task #113, frames recorded by the host
+// simulator), prints the hash of all commanded velocities, its instruction
+// count per control step and its stack high-water mark, and exits with 0 if
+// the hash is the host's, 1 if not, 2 if a step failed.
+//
+// MPPI_VS_IMAGE_PAPER selects the paper's configuration (2000 x 175);
+// otherwise the embedded one.
+#include <cinttypes>
+#include <cstdio>
+
+#include "mppi_vs/platform/board/systick_clock.hpp"
+#include "mppi_vs/platform/scenario/configs.hpp"
+#include "mppi_vs/platform/scenario/task113.inc"
+
+extern "C" std::uint32_t __heap_end;  // bottom of the stack region (picolibc's linker script)
+
+namespace {
+using namespace mppi_vs;
+
+#if defined(MPPI_VS_IMAGE_PAPER)
+using Controller = scenario::PaperController;
+constexpr int kSteps = kTask113PaperSteps;
+constexpr std::uint64_t kExpectedHash = kTask113HashPaper;
+constexpr const char* kConfig = "paper 2000x175";
+#else
+using Controller = scenario::EmbeddedController;
+constexpr int kSteps = kTask113Steps;
+constexpr std::uint64_t kExpectedHash = kTask113HashEmbedded;
+constexpr const char* kConfig = "embedded";
+#endif
+
+constexpr std::uint32_t kPaint = 0xC0FFEE11u;
+Controller g_controller;  // static storage: the whole workspace is known at link time
+
+// Fills the unused stack with a pattern, to measure the high-water mark.
+__attribute__((noinline)) void paint_stack() {
+  std::uint32_t* p = &__heap_end;
+  volatile std::uint32_t here = 0;
+  auto* top = reinterpret_cast<std::uint32_t*>(reinterpret_cast<std::uintptr_t>(&here) - 256);
+  while (p < top) *p++ = kPaint;
+}
+std::uint32_t stack_high_water(std::uint32_t stack_top) {
+  const std::uint32_t* p = &__heap_end;
+  while (*p == kPaint) ++p;
+  return stack_top - static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(p));
+}
+
+// Ticks per instruction, from a loop of known length (2 instructions an iteration).
+double ticks_per_instruction(platform::SysTickClock& clock) {
+  constexpr std::uint32_t kIter = 1u << 20;
+  const std::uint64_t t0 = clock.now_ticks();
+  std::uint32_t n = kIter;
+  __asm__ volatile("1: subs %0, %0, #1\n bne 1b" : "+r"(n) : : "cc");
+  return static_cast<double>(clock.now_ticks() - t0) / (2.0 * kIter);
+}
+}  // namespace
+
+extern "C" std::uint32_t __stack;
+
+int main() {
+  paint_stack();
+  platform::SysTickClock clock;
+  clock.start();
+  const double tpi = ticks_per_instruction(clock);
+  if (scenario::configure_ibvs_case0(g_controller, kTask113Target) != Status::kOk) {
+    std::printf("configure failed\n");
+    return 2;
+  }
+  const scenario::ReplayResult r = scenario::replay(g_controller, kTask113, kSteps, [&] { return clock.now_ticks(); });
+  const double instr_per_tick = tpi > 0.0 ? 1.0 / tpi : 0.0;
+  std::printf("config=%s steps=%d status=%s\n", kConfig, r.steps, to_string(r.status));
+  std::printf("hash=%016" PRIx64 " expected=%016" PRIx64 " %s\n", r.hash, kExpectedHash,
+              r.hash == kExpectedHash ? "MATCH" : "MISMATCH");
+  std::printf("instructions_per_step mean=%.0f max=%.0f (ticks per instruction %.5f)\n",
+              static_cast<double>(r.total_ticks) / r.steps * instr_per_tick,
+              static_cast<double>(r.max_step_ticks) * instr_per_tick, tpi);
+  std::printf("sizeof_controller=%u stack_high_water=%" PRIu32 "\n", static_cast<unsigned>(sizeof(Controller)),
+              stack_high_water(static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(&__stack))));
+  if (r.status != Status::kOk) return 2;
+  return r.hash == kExpectedHash ? 0 : 1;
+}

@@ -1,0 +1,50 @@
+// The controller configurations of the firmware image and of the
+// cross-target hash test: MPPI-IBVS CASE #0 with the paper's parameters at
+// the embedded size and at the paper's size, one worker (the board's).
+#pragma once
+
+#include "mppi_vs/firmware/mppi/controller.hpp"
+#include "mppi_vs/firmware/mppi/ibvs_model.hpp"
+#include "mppi_vs/platform/scenario/replay.hpp"
+
+namespace mppi_vs::scenario {
+
+/// The embedded configuration: fits the board budget (see toolchain/README.md).
+inline constexpr int kEmbeddedSamples = 64;
+inline constexpr int kEmbeddedHorizon = 64;
+using EmbeddedController = mppi::MppiController<mppi::IbvsModel, kEmbeddedSamples, kEmbeddedHorizon, 1>;
+/// The paper's configuration (Table I).
+using PaperController = mppi::MppiController<mppi::IbvsModel, 2000, 175, 1>;
+
+/// The recorded target of a scenario.
+struct Target {
+  float uv[2 * kNumPoints];
+  float cP[3 * kNumPoints];
+  float cdRo[9];
+  float cdto[3];
+};
+
+inline VisualTarget<float> target_of(const Target& t) {
+  VisualTarget<float> v;
+  for (int i = 0; i < kNumPoints; ++i) {
+    v.uv[i] = Vec2<float>(t.uv[2 * i], t.uv[2 * i + 1]);
+    v.cP[i] = Vec3<float>(t.cP[3 * i], t.cP[3 * i + 1], t.cP[3 * i + 2]);
+  }
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) v.cdMo.R(r, c) = t.cdRo[3 * r + c];
+  v.cdMo.t = Vec3<float>(t.cdto[0], t.cdto[1], t.cdto[2]);
+  return v;
+}
+
+/// MPPI-IBVS CASE #0, Table I parameters, seed 1, paper camera.
+template <class Controller>
+Status configure_ibvs_case0(Controller& c, const Target& target) {
+  const auto cam = CameraIntrinsics<float>::paper();
+  mppi::IbvsModel m;
+  m.l_case = InteractionCase::kCurrent;
+  m.cam_hat = cam;
+  m.set_target(target_of(target));
+  return c.configure(mppi::MppiParams{}, m, cam);
+}
+
+}  // namespace mppi_vs::scenario

@@ -1,0 +1,81 @@
+// The built-in scenario of the firmware image: a recorded sequence of
+// feature frames (and the twists the robot executed) that the controller
+// replays on any target, hashing every commanded velocity. Equal hashes on
+// x86-64, aarch64 and Cortex-M7 mean bit-identical commands.
+#pragma once
+
+#include <cstdint>
+#include <cstring>
+
+#include "mppi_vs/firmware/feature_frame.hpp"
+
+namespace mppi_vs::scenario {
+
+/// One recorded control period.
+struct Step {
+  float uv[2 * kNumPoints];  ///< pixels [px]
+  float cP[3 * kNumPoints];  ///< points in the camera frame [m]
+  float cRo[9];              ///< cMo rotation, row major
+  float cto[3];              ///< cMo translation [m]
+  float applied[6];          ///< twist the robot executed after this step's command [m/s, rad/s]
+};
+
+inline FeatureFrame<float> frame_of(const Step& s, std::uint32_t sequence) {
+  FeatureFrame<float> f;
+  f.sequence = sequence;
+  for (int i = 0; i < kNumPoints; ++i) {
+    f.uv[i] = Vec2<float>(s.uv[2 * i], s.uv[2 * i + 1]);
+    f.cP[i] = Vec3<float>(s.cP[3 * i], s.cP[3 * i + 1], s.cP[3 * i + 2]);
+  }
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) f.cMo.R(r, c) = s.cRo[3 * r + c];
+  f.cMo.t = Vec3<float>(s.cto[0], s.cto[1], s.cto[2]);
+  return f;
+}
+
+/// FNV-1a, 64 bit, over the bytes of the commands.
+struct Fnv1a {
+  std::uint64_t h = 0xCBF29CE484222325ull;
+  void add(const void* data, std::size_t n) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 0x100000001B3ull;
+  }
+};
+
+struct ReplayResult {
+  Status status = Status::kOk;  ///< first non-ok status, if any
+  std::uint64_t hash = 0;       ///< FNV-1a of all commanded twists (float bits)
+  int steps = 0;
+  std::uint64_t max_step_ticks = 0;  ///< slowest step, in clock ticks
+  std::uint64_t total_ticks = 0;
+};
+
+/// Replays n steps the way the control loop runs them: reset with the first
+/// frame, then per period observe the previous executed twist and step.
+/// clock() returns a tick count (any unit); the caller converts.
+template <class Controller, class Clock>
+ReplayResult replay(Controller& controller, const Step* steps, int n, Clock&& clock) {
+  ReplayResult r;
+  Fnv1a hash;
+  for (int k = 0; k < n; ++k) {
+    const FeatureFrame<float> f = frame_of(steps[k], static_cast<std::uint32_t>(k));
+    const std::uint64_t t0 = clock();
+    Status s = Status::kOk;
+    if (k == 0)
+      s = controller.reset(f);
+    else
+      controller.observe_applied_twist(Vec6<float>(Eigen::Map<const Vec6<float>>(steps[k - 1].applied)));
+    Vec6<float> v = Vec6<float>::Zero();
+    if (s == Status::kOk) s = controller.step(f, v);
+    const std::uint64_t dt = clock() - t0;
+    r.total_ticks += dt;
+    if (dt > r.max_step_ticks) r.max_step_ticks = dt;
+    if (s != Status::kOk && r.status == Status::kOk) r.status = s;
+    hash.add(v.data(), sizeof(float) * 6);
+    ++r.steps;
+  }
+  r.hash = hash.h;
+  return r;
+}
+
+}  // namespace mppi_vs::scenario

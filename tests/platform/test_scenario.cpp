@@ -1,0 +1,45 @@
+// The built-in scenario replayed on this target gives the hashes the host
+// (x86-64) computed when the table was generated. Run on x86-64 and under
+// qemu-aarch64; the Cortex-M7 image checks the same hashes on the board.
+#include <gtest/gtest.h>
+
+#include <cinttypes>
+#include <cstdio>
+#include <memory>
+
+#include "mppi_vs/platform/scenario/configs.hpp"
+#include "mppi_vs/platform/scenario/task113.inc"
+
+using namespace mppi_vs;
+
+namespace {
+template <class Controller>
+std::uint64_t replay_hash(int steps) {
+  auto c = std::make_unique<Controller>();
+  EXPECT_EQ(scenario::configure_ibvs_case0(*c, kTask113Target), Status::kOk);
+  const auto r = scenario::replay(*c, kTask113, steps, [] { return std::uint64_t{0}; });
+  EXPECT_EQ(r.status, Status::kOk);
+  EXPECT_EQ(r.steps, steps);
+  return r.hash;
+}
+}  // namespace
+
+TEST(Scenario, EmbeddedConfigurationMatchesHostHash) {
+  const std::uint64_t h = replay_hash<scenario::EmbeddedController>(kTask113Steps);
+  std::printf("hash embedded=%016" PRIx64 "\n", h);
+  EXPECT_EQ(h, kTask113HashEmbedded);
+}
+
+TEST(Scenario, PaperConfigurationMatchesHostHash) {
+  const std::uint64_t h = replay_hash<scenario::PaperController>(kTask113PaperSteps);
+  std::printf("hash paper=%016" PRIx64 "\n", h);
+  EXPECT_EQ(h, kTask113HashPaper);
+}
+
+TEST(Scenario, HashSeesEveryBit) {
+  scenario::Fnv1a a, b;
+  const float x = 0.25f, y = std::nextafter(0.25f, 1.0f);
+  a.add(&x, sizeof x);
+  b.add(&y, sizeof y);
+  EXPECT_NE(a.h, b.h);
+}
