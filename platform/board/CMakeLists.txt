@@ -13,12 +13,17 @@ function(mppi_vs_add_image name linker_script)
   add_executable(${name} scenario_image.cpp $<TARGET_OBJECTS:mppi_vs_board_startup>)
   set_target_properties(${name} PROPERTIES SUFFIX ".elf")
   target_compile_definitions(${name} PRIVATE ${ARGN})
-  target_compile_options(${name} PRIVATE -fstack-usage)
+  # Every frame bounded and under 4 KiB, else the build fails.
+  target_compile_options(${name} PRIVATE -fstack-usage -Wstack-usage=4096)
   target_link_libraries(${name} PRIVATE mppi_vs_platform mppi_vs_firmware_flags)
   target_link_options(${name} PRIVATE -T${CMAKE_CURRENT_SOURCE_DIR}/${linker_script} ${MPPI_VS_NO_HEAP_LINK}
                       -Wl,--print-memory-usage -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/${name}.map)
   add_test(NAME board.${name} COMMAND ${name})
   set_tests_properties(board.${name} PROPERTIES PASS_REGULAR_EXPRESSION "MATCH" FAIL_REGULAR_EXPRESSION "MISMATCH;FAULT")
+  add_test(NAME board.${name}.stack_usage
+           COMMAND ${CMAKE_COMMAND} -DSU_FILE=${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/${name}.dir/scenario_image.cpp.su
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/stack_report.cmake)
+  add_test(NAME board.${name}.footprint COMMAND ${CMAKE_SIZE} -A $<TARGET_FILE:${name}>)
 endfunction()
 
 mppi_vs_add_image(mppi_vs_image_embedded mps2_an500_budget.ld)
