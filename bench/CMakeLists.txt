@@ -5,3 +5,6 @@ target_link_libraries(bench_classical PRIVATE mppi_vs_firmware mppi_vs_warnings 
 
 add_executable(bench_mppi firmware/bench_mppi.cpp)
 target_link_libraries(bench_mppi PRIVATE mppi_vs_platform mppi_vs_warnings benchmark::benchmark_main Threads::Threads)
+
+add_executable(bench_episode_latency sim_host/bench_episode_latency.cpp)
+target_link_libraries(bench_episode_latency PRIVATE mppi_vs_sim mppi_vs_warnings benchmark::benchmark_main)
