@@ -166,7 +166,10 @@ class MppiCore {
   void weighting_costs(float (&c)[T][kLanes]) const {
     float acc[kLanes] = {};
     for (int t = T - 1; t >= 0; --t)
-      for (int l = 0; l < kLanes; ++l) c[t][l] = acc[l] += c[t][l];
+      for (int l = 0; l < kLanes; ++l) {
+        acc[l] += c[t][l];
+        c[t][l] = acc[l];
+      }
     if (params_.weighting == Weighting::kWholeTrajectory)
       for (int t = 1; t < T; ++t)
         for (int l = 0; l < kLanes; ++l) c[t][l] = c[0][l];

@@ -16,14 +16,14 @@ struct IbvsModel {
   static constexpr int kStateDim = 3 * kNumPoints;
 
   InteractionCase l_case = InteractionCase::kCurrent;
-  float q_weight = 2.5f;        ///< Q = q_weight I8 [1/px^2]
-  bool visibility = true;       ///< the 1e7 C1 term
+  float q_weight = 2.5f;   ///< Q = q_weight I8 [1/px^2]
+  bool visibility = true;  ///< the 1e7 C1 term
   float visibility_cost = 1e7f;
   float z_max = std::numeric_limits<float>::infinity();  ///< C2 bound on every depth [m]
   float z_max_cost = 1e5f;
-  CameraIntrinsics<float> cam_hat;  ///< the controller's estimate of the intrinsics
-  float s_star[2 * kNumPoints] = {};  ///< desired pixels
-  float z_star[kNumPoints] = {};      ///< desired depths [m]
+  CameraIntrinsics<float> cam_hat;       ///< the controller's estimate of the intrinsics
+  float s_star[2 * kNumPoints] = {};     ///< desired pixels
+  float z_star[kNumPoints] = {};         ///< desired depths [m]
   float l_star[2 * kNumPoints][6] = {};  ///< L(s*, Z*) for CASE #2 and #3
 
   /// Takes s*, Z* from the target and precomputes the constant L(s*, Z*).
@@ -50,11 +50,42 @@ struct IbvsModel {
 
   template <int L>
   void step(float (&x)[kStateDim][L], const float (&v)[6][L], float dt) const {
-    const bool use_current = l_case != InteractionCase::kDesired;
-    const bool use_desired = l_case == InteractionCase::kDesired || l_case == InteractionCase::kMean;
-    const bool estimated_depth = l_case == InteractionCase::kCurrent || l_case == InteractionCase::kMean;
-    const float w_cur = l_case == InteractionCase::kMean ? 0.5f : 1.0f;
-    const float w_des = l_case == InteractionCase::kMean ? 0.5f : 1.0f;
+    // One kernel per case, chosen once per call: no branch in the lane loops.
+    switch (l_case) {
+      case InteractionCase::kCurrent: step_case<InteractionCase::kCurrent, L>(x, v, dt); break;
+      case InteractionCase::kCurrentDesiredDepth: step_case<InteractionCase::kCurrentDesiredDepth, L>(x, v, dt); break;
+      case InteractionCase::kDesired: step_case<InteractionCase::kDesired, L>(x, v, dt); break;
+      default: step_case<InteractionCase::kMean, L>(x, v, dt); break;
+    }
+  }
+
+  template <int L>
+  void cost(const float (&x)[kStateDim][L], float (&q)[L]) const {
+    const float w = cam_hat.width, h = cam_hat.height;
+    float sq[L] = {}, out[L] = {}, deep[L] = {};  // 0/1 flags as floats: no branch in the lane loops
+    for (int i = 0; i < kNumPoints; ++i) {
+      const float su = s_star[2 * i], sv = s_star[2 * i + 1];
+      for (int l = 0; l < L; ++l) {
+        const float u = x[2 * i][l], v = x[2 * i + 1][l], Z = x[2 * kNumPoints + i][l];
+        const float eu = u - su, ev = v - sv;
+        sq[l] += eu * eu + ev * ev;
+        const bool inside = (u >= 0.0f) & (u <= w) & (v >= 0.0f) & (v <= h) & (Z > 0.0f);
+        out[l] = inside ? out[l] : 1.0f;
+        deep[l] = Z > z_max ? 1.0f : deep[l];
+      }
+    }
+    const float c1 = visibility ? visibility_cost : 0.0f;
+    for (int l = 0; l < L; ++l)
+      q[l] = q_weight * sq[l] + (out[l] > 0.0f ? c1 : 0.0f) + (deep[l] > 0.0f ? z_max_cost : 0.0f);
+  }
+
+ private:
+  template <InteractionCase kCase, int L>
+  void step_case(float (&x)[kStateDim][L], const float (&v)[6][L], float dt) const {
+    constexpr bool kUseCurrent = kCase != InteractionCase::kDesired;
+    constexpr bool kUseDesired = kCase == InteractionCase::kDesired || kCase == InteractionCase::kMean;
+    constexpr bool kEstimatedDepth = kCase == InteractionCase::kCurrent || kCase == InteractionCase::kMean;
+    constexpr bool kMean = kCase == InteractionCase::kMean;
     const float fu = cam_hat.fu, fv = cam_hat.fv, u0 = cam_hat.u0, v0 = cam_hat.v0;
     const float fu_over_fv = fu / fv, fv_over_fu = fv / fu, inv_fu = 1.0f / fu, inv_fv = 1.0f / fv;
     for (int i = 0; i < kNumPoints; ++i) {
@@ -63,20 +94,24 @@ struct IbvsModel {
       float* xz = x[2 * kNumPoints + i];
       const float* lu = l_star[2 * i];
       const float* lv = l_star[2 * i + 1];
+      const float z_des = z_star[i];
       for (int l = 0; l < L; ++l) {
         const float vx = v[0][l], vy = v[1][l], vz = v[2][l], wx = v[3][l], wy = v[4][l], wz = v[5][l];
         const float ub = xu[l] - u0, vb = xv[l] - v0, Z = xz[l];
         float du = 0.0f, dv = 0.0f;
-        if (use_current) {
-          const float inv_z = 1.0f / (estimated_depth ? Z : z_star[i]);
+        if constexpr (kUseCurrent) {
+          const float inv_z = 1.0f / (kEstimatedDepth ? Z : z_des);
           du = -fu * inv_z * vx + ub * inv_z * vz + ub * vb * inv_fv * wx - (fu + ub * ub * inv_fu) * wy +
                fu_over_fv * vb * wz;
           dv = -fv * inv_z * vy + vb * inv_z * vz + (fv + vb * vb * inv_fv) * wx - ub * vb * inv_fu * wy -
                fv_over_fu * ub * wz;
-          du *= w_cur;
-          dv *= w_cur;
+          if constexpr (kMean) {
+            du *= 0.5f;
+            dv *= 0.5f;
+          }
         }
-        if (use_desired) {
+        if constexpr (kUseDesired) {
+          const float w_des = kMean ? 0.5f : 1.0f;
           du += w_des * (lu[0] * vx + lu[1] * vy + lu[2] * vz + lu[3] * wx + lu[4] * wy + lu[5] * wz);
           dv += w_des * (lv[0] * vx + lv[1] * vy + lv[2] * vz + lv[3] * wx + lv[4] * wy + lv[5] * wz);
         }
@@ -87,23 +122,6 @@ struct IbvsModel {
         xv[l] += dv * dt;
         xz[l] += dz * dt;
       }
-    }
-  }
-
-  template <int L>
-  void cost(const float (&x)[kStateDim][L], float (&q)[L]) const {
-    const float w = cam_hat.width, h = cam_hat.height;
-    for (int l = 0; l < L; ++l) {
-      float sq = 0.0f;
-      bool out = false, deep = false;
-      for (int i = 0; i < kNumPoints; ++i) {
-        const float u = x[2 * i][l], v = x[2 * i + 1][l], Z = x[2 * kNumPoints + i][l];
-        const float eu = u - s_star[2 * i], ev = v - s_star[2 * i + 1];
-        sq += eu * eu + ev * ev;
-        out = out || !(u >= 0.0f && u <= w && v >= 0.0f && v <= h && Z > 0.0f);
-        deep = deep || Z > z_max;
-      }
-      q[l] = q_weight * sq + (visibility && out ? visibility_cost : 0.0f) + (deep ? z_max_cost : 0.0f);
     }
   }
 };
