@@ -34,3 +34,28 @@ if(NOT TARGET Eigen3::Eigen)
       INTERFACE_INCLUDE_DIRECTORIES /usr/include/eigen3)
   endif()
 endif()
+
+# Host SIMD level. The rollouts run one sample per SIMD lane with the same
+# IEEE operations in every lane, and -ffp-contract=off keeps FMA out, so
+# every level gives the same bits (the cross-target hash test checks it);
+# wider vectors only run more samples at once. auto picks the widest level
+# the build machine runs.
+if(NOT CMAKE_CROSSCOMPILING AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  set(MPPI_VS_HOST_ARCH "auto" CACHE STRING "x86-64 level of the host build: auto, x86-64, x86-64-v3, x86-64-v4")
+  if(MPPI_VS_HOST_ARCH STREQUAL "auto")
+    include(CheckCXXSourceRuns)
+    check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx512f\") ? 0 : 1; }" MPPI_VS_CPU_AVX512F)
+    check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx2\") ? 0 : 1; }" MPPI_VS_CPU_AVX2)
+    if(MPPI_VS_CPU_AVX512F)
+      set(mppi_vs_arch x86-64-v4)
+    elseif(MPPI_VS_CPU_AVX2)
+      set(mppi_vs_arch x86-64-v3)
+    else()
+      set(mppi_vs_arch x86-64)
+    endif()
+  else()
+    set(mppi_vs_arch ${MPPI_VS_HOST_ARCH})
+  endif()
+  message(STATUS "mppi_vs: host build for -march=${mppi_vs_arch}")
+  add_compile_options(-march=${mppi_vs_arch})
+endif()

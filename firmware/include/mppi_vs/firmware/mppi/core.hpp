@@ -33,7 +33,7 @@ struct SolveStats {
   int valid_samples = 0;        ///< samples with a finite cost
 };
 
-template <class Model, int K, int T, int W = 1, int kLanes = 8>
+template <class Model, int K, int T, int W = 1, int kLanes = 16>
 class MppiCore {
   static_assert(K >= 1 && T >= 1 && W >= 1, "MppiCore: K, T and W must be positive");
   static_assert(kLanes >= 1 && kLanes <= 64, "MppiCore: lanes out of range");
@@ -127,7 +127,7 @@ class MppiCore {
   // du = 0 if the nominal sample is kept. Called in the same order by both
   // passes, so both see the same noise.
   void draw_noise(GaussianLanes<kLanes>& g, int b, float (&du)[6][kLanes]) const {
-    float z[6][kLanes];
+    alignas(64) float z[6][kLanes];
     g.next_pair(z[0], z[1]);
     g.next_pair(z[2], z[3]);
     g.next_pair(z[4], z[5]);
@@ -141,12 +141,15 @@ class MppiCore {
   void simulate_block(const StateVector& x0, int b, float (&c)[T][kLanes]) const {
     GaussianLanes<kLanes> g;
     g.seed(params_.seed, step_, static_cast<std::uint64_t>(b) * kLanes);
-    float x[kStateDim][kLanes];
+    alignas(64) float x[kStateDim][kLanes];
     for (int i = 0; i < kStateDim; ++i)
       for (int l = 0; l < kLanes; ++l) x[i][l] = x0[i];
     const float k_quad = 0.5f * (1.0f - 1.0f / params_.nu);
     for (int t = 0; t < T; ++t) {
-      float du[6][kLanes], v[6][kLanes], q[kLanes], control_cost[kLanes] = {};
+      alignas(64) float du[6][kLanes];
+      alignas(64) float v[6][kLanes];
+      alignas(64) float q[kLanes];
+      alignas(64) float control_cost[kLanes] = {};
       draw_noise(g, b, du);
       for (int j = 0; j < 6; ++j) {
         const float u = u_[t][j], lo = params_.u_min(j), hi = params_.u_max(j), r = r_[j];
@@ -164,7 +167,7 @@ class MppiCore {
   // Turns per-step costs into the weighting cost of each step (in place):
   // the whole sum for every t, or the cost-to-go from t.
   void weighting_costs(float (&c)[T][kLanes]) const {
-    float acc[kLanes] = {};
+    alignas(64) float acc[kLanes] = {};
     for (int t = T - 1; t >= 0; --t)
       for (int l = 0; l < kLanes; ++l) {
         acc[l] += c[t][l];
@@ -230,10 +233,10 @@ class MppiCore {
     GaussianLanes<kLanes> g;
     g.seed(params_.seed, step_, static_cast<std::uint64_t>(b) * kLanes);
     const float inv_lambda = 1.0f / params_.lambda;
-    float weight[kLanes] = {};
+    alignas(64) float weight[kLanes] = {};
     float weight_sum = 0.0f;
     for (int t = 0; t < T; ++t) {
-      float du[6][kLanes];
+      alignas(64) float du[6][kLanes];
       draw_noise(g, b, du);
       if (t == 0 || params_.weighting == Weighting::kCostToGo) {
         weight_sum = 0.0f;
@@ -287,7 +290,7 @@ class MppiCore {
   float ctg_min_[W][T] = {};
   std::int64_t num_[W][T][6] = {};
   std::int64_t den_[W][T] = {};
-  float scratch_[W][T][kLanes] = {};
+  alignas(64) float scratch_[W][T][kLanes] = {};
   SolveStats stats_;
 };
 

@@ -80,8 +80,8 @@ inline void sincos_turns24(std::uint32_t m, float& s, float& c) {
 /// normal pairs by Box-Muller. Lane l of a block is one sample.
 template <int L>
 struct GaussianLanes {
-  std::uint64_t s0[L];
-  std::uint64_t s1[L];
+  alignas(64) std::uint64_t s0[L];
+  alignas(64) std::uint64_t s1[L];
 
   /// Seeds lane l with the stream of sample first_sample + l at control step.
   void seed(std::uint64_t seed, std::uint64_t step, std::uint64_t first_sample) {

@@ -62,7 +62,9 @@ struct IbvsModel {
   template <int L>
   void cost(const float (&x)[kStateDim][L], float (&q)[L]) const {
     const float w = cam_hat.width, h = cam_hat.height;
-    float sq[L] = {}, out[L] = {}, deep[L] = {};  // 0/1 flags as floats: no branch in the lane loops
+    alignas(64) float sq[L] = {};
+    alignas(64) float out[L] = {};
+    alignas(64) float deep[L] = {};  // 0/1 flags as floats: no branch in the lane loops
     for (int i = 0; i < kNumPoints; ++i) {
       const float su = s_star[2 * i], sv = s_star[2 * i + 1];
       for (int l = 0; l < L; ++l) {
