@@ -1,56 +1,171 @@
-// One MPPI control step (both passes) per iteration; items = sample-steps
-// (K x T), so items_per_second is the sample-steps per second of the
-// community's throughput figure.
+// MPPI throughput. One control step (both passes) per iteration; items =
+// sample-steps (K x T), so items_per_second is the sample-steps per second
+// of the community's throughput figure.
+//   - every scheme at the paper's configuration, 1 and 2 threads;
+//   - MPPI-IBVS CASE #0 over K in {100, 500, 1000, 2000, 4000} x T in {50, 175, 250};
+//   - the Gaussian generator alone;
+//   - the straightforward reference MPPI of the tests (double, dynamic Eigen,
+//     stored noise tensor) at the paper's configuration, for comparison.
 #include <benchmark/benchmark.h>
 
+#include <memory>
+
+#include "../../tests/firmware/mppi_reference.hpp"
 #include "mppi_vs/firmware/mppi/controller.hpp"
 #include "mppi_vs/firmware/mppi/ibvs_model.hpp"
+#include "mppi_vs/firmware/mppi/pbvs_model.hpp"
+#include "mppi_vs/model/interaction.hpp"
 #include "mppi_vs/platform/host/thread_pool.hpp"
 
 using namespace mppi_vs;
 
 namespace {
-FeatureFrame<float> frame_at(const Pose<float>& oMc) {
+const auto kCam = CameraIntrinsics<float>::paper();
+
+FeatureFrame<float> task113_frame() {
   FeatureFrame<float> f;
-  f.cMo = oMc.inverse();
-  const auto cam = CameraIntrinsics<float>::paper();
+  f.cMo = pose_from_paper(0.44f, -0.23f, -1.35f, 10.95f, -20.48f, -50.15f).inverse();
   for (std::size_t i = 0; i < kNumPoints; ++i) {
     f.cP[i] = f.cMo.apply(paper_object_points<float>()[i]);
-    f.uv[i] = cam.project(f.cP[i]);
+    f.uv[i] = kCam.project(f.cP[i]);
   }
   return f;
 }
+VisualTarget<float> target() { return make_target(paper_desired_pose_1<float>(), paper_object_points<float>(), kCam); }
 
-template <int K, int T>
-void BM_MppiIbvsCase0Step(benchmark::State& state) {
-  using Controller = mppi::MppiController<mppi::IbvsModel, K, T, 4>;
-  static Controller c;  // static: the paper configuration's workspace is large for a stack
-  const auto cam = CameraIntrinsics<float>::paper();
+template <class Model>
+Model make_model();
+template <>
+mppi::IbvsModel make_model<mppi::IbvsModel>() {
   mppi::IbvsModel m;
-  m.cam_hat = cam;
-  m.set_target(make_target(paper_desired_pose_1<float>(), paper_object_points<float>(), cam));
-  c.configure(mppi::MppiParams{}, m, cam);
-  const auto f = frame_at(pose_from_paper(0.44f, -0.23f, -1.35f, 10.95f, -20.48f, -50.15f));
-  c.reset(f);
+  m.cam_hat = kCam;
+  m.set_target(target());
+  return m;
+}
+template <>
+mppi::Dvs3dModel make_model<mppi::Dvs3dModel>() {
+  mppi::Dvs3dModel m;
+  m.set_target(target());
+  return m;
+}
+template <mppi::PbvsVisibility V>
+mppi::PbvsModel<V> make_pbvs() {
+  mppi::PbvsModel<V> m;
+  m.set_target(target(), kCam);
+  return m;
+}
+template <>
+mppi::PbvsModel<mppi::PbvsVisibility::kNone> make_model() {
+  return make_pbvs<mppi::PbvsVisibility::kNone>();
+}
+template <>
+mppi::PbvsModel<mppi::PbvsVisibility::kEq17> make_model() {
+  return make_pbvs<mppi::PbvsVisibility::kEq17>();
+}
+template <>
+mppi::PbvsModel<mppi::PbvsVisibility::kEq18> make_model() {
+  return make_pbvs<mppi::PbvsVisibility::kEq18>();
+}
+
+template <class Model, int K, int T>
+void BM_MppiStep(benchmark::State& state) {
+  using Controller = mppi::MppiController<Model, K, T, 2>;
+  auto c = std::make_unique<Controller>();
+  mppi::MppiParams p;
+  p.lambda = std::is_same_v<Model, mppi::IbvsModel> ? 100.0f : 1e-3f;
+  if (c->configure(p, make_model<Model>(), kCam) != Status::kOk) state.SkipWithError("configure");
+  const auto f = task113_frame();
+  c->reset(f);
   platform::ThreadPool pool(static_cast<int>(state.range(0)));
   Vec6<float> v;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(c.step(f, v, pool));
+    benchmark::DoNotOptimize(c->step(f, v, pool));
     benchmark::DoNotOptimize(v.data());
   }
   state.SetItemsProcessed(state.iterations() * K * T);
   state.counters["sizeof_controller_bytes"] = static_cast<double>(sizeof(Controller));
 }
+
+void BM_GaussianLanes(benchmark::State& state) {
+  mppi::GaussianLanes<16> g;
+  g.seed(1, 2, 0);
+  alignas(64) float z0[16], z1[16];
+  for (auto _ : state) {
+    g.next_pair(z0, z1);
+    benchmark::DoNotOptimize(z0);
+    benchmark::DoNotOptimize(z1);
+  }
+  state.SetItemsProcessed(state.iterations() * 32);  // normal numbers
+}
+
+// The reference MPPI of the tests on the IBVS model (double, stored noise).
+void BM_ReferenceMppiIbvs(benchmark::State& state) {
+  const auto cam = CameraIntrinsics<double>::paper();
+  const VisualTarget<double> t = make_target(paper_desired_pose_1<double>(), paper_object_points<double>(), cam);
+  auto f = [cam](const Eigen::VectorXd& x, const Eigen::VectorXd& v, double dt) {
+    Eigen::VectorXd next = x;
+    for (int i = 0; i < kNumPoints; ++i) {
+      const Vec2<double> uv(x(2 * i), x(2 * i + 1));
+      const double Z = x(8 + i);
+      next.segment<2>(2 * i) += interaction_point_pixel(uv, Z, cam) * v * dt;
+      const Vec3<double> P((uv(0) - cam.u0) / cam.fu * Z, (uv(1) - cam.v0) / cam.fv * Z, Z);
+      next(8 + i) += (interaction_point_3d(P) * v)(2) * dt;
+    }
+    return next;
+  };
+  auto q = [t](const Eigen::VectorXd& x) {
+    double sq = 0.0;
+    for (int i = 0; i < kNumPoints; ++i)
+      sq += (Vec2<double>(x(2 * i), x(2 * i + 1)) - t.uv[static_cast<std::size_t>(i)]).squaredNorm();
+    return 2.5 * sq;
+  };
+  const int K = static_cast<int>(state.range(0)), T = static_cast<int>(state.range(1));
+  test::ReferenceMppi ref(K, T, mppi::MppiParams{}, f, q);
+  const auto frame = task113_frame();
+  Eigen::VectorXd x0(12);
+  for (int i = 0; i < kNumPoints; ++i) {
+    x0(2 * i) = frame.uv[static_cast<std::size_t>(i)](0);
+    x0(2 * i + 1) = frame.uv[static_cast<std::size_t>(i)](1);
+    x0(8 + i) = frame.cP[static_cast<std::size_t>(i)](2);
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(ref.solve(x0));
+  state.SetItemsProcessed(state.iterations() * K * T);
+}
 }  // namespace
 
-BENCHMARK_TEMPLATE(BM_MppiIbvsCase0Step, 2000, 175)
-    ->ArgName("threads")
-    ->Arg(1)
-    ->Arg(2)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
-BENCHMARK_TEMPLATE(BM_MppiIbvsCase0Step, 128, 64)
-    ->ArgName("threads")
-    ->Arg(1)
-    ->Unit(benchmark::kMicrosecond)
-    ->UseRealTime();
+#define MPPI_VS_SCHEME(MODEL)                       \
+  BENCHMARK_TEMPLATE(BM_MppiStep, MODEL, 2000, 175) \
+      ->ArgName("threads")                          \
+      ->Arg(1)                                      \
+      ->Arg(2)                                      \
+      ->Unit(benchmark::kMillisecond)               \
+      ->UseRealTime()
+MPPI_VS_SCHEME(mppi::IbvsModel);
+MPPI_VS_SCHEME(mppi::Dvs3dModel);
+MPPI_VS_SCHEME(mppi::PbvsModel<mppi::PbvsVisibility::kNone>);
+MPPI_VS_SCHEME(mppi::PbvsModel<mppi::PbvsVisibility::kEq17>);
+MPPI_VS_SCHEME(mppi::PbvsModel<mppi::PbvsVisibility::kEq18>);
+
+#define MPPI_VS_GRID(K, T)                               \
+  BENCHMARK_TEMPLATE(BM_MppiStep, mppi::IbvsModel, K, T) \
+      ->ArgName("threads")                               \
+      ->Arg(1)                                           \
+      ->Unit(benchmark::kMillisecond)                    \
+      ->UseRealTime()
+MPPI_VS_GRID(100, 50);
+MPPI_VS_GRID(100, 175);
+MPPI_VS_GRID(100, 250);
+MPPI_VS_GRID(500, 50);
+MPPI_VS_GRID(500, 175);
+MPPI_VS_GRID(500, 250);
+MPPI_VS_GRID(1000, 50);
+MPPI_VS_GRID(1000, 175);
+MPPI_VS_GRID(1000, 250);
+MPPI_VS_GRID(2000, 50);
+MPPI_VS_GRID(2000, 250);
+MPPI_VS_GRID(4000, 50);
+MPPI_VS_GRID(4000, 175);
+MPPI_VS_GRID(4000, 250);
+
+BENCHMARK(BM_GaussianLanes);
+BENCHMARK(BM_ReferenceMppiIbvs)->Args({2000, 175})->Unit(benchmark::kMillisecond)->Iterations(3);

@@ -137,13 +137,16 @@ class MppiCore {
       for (int j = 0; j < 6; ++j) du[j][0] = 0.0f;
   }
 
-  // Rolls the block out; c[t][l] receives dt * running cost of step t.
-  void simulate_block(const StateVector& x0, int b, float (&c)[T][kLanes]) const {
+  // Rolls the block out. total[l] receives S_k = dt * sum_t running cost; if
+  // per_step is given (cost-to-go weighting), per_step[t][l] receives the
+  // step's own term. Whole-trajectory weighting stores nothing per step.
+  void simulate_block(const StateVector& x0, int b, float (*per_step)[kLanes], float (&total)[kLanes]) const {
     GaussianLanes<kLanes> g;
     g.seed(params_.seed, step_, static_cast<std::uint64_t>(b) * kLanes);
     alignas(64) float x[kStateDim][kLanes];
     for (int i = 0; i < kStateDim; ++i)
       for (int l = 0; l < kLanes; ++l) x[i][l] = x0[i];
+    for (int l = 0; l < kLanes; ++l) total[l] = 0.0f;
     const float k_quad = 0.5f * (1.0f - 1.0f / params_.nu);
     for (int t = 0; t < T; ++t) {
       alignas(64) float du[6][kLanes];
@@ -160,41 +163,38 @@ class MppiCore {
       }
       model_.template step<kLanes>(x, v, params_.dt);
       model_.template cost<kLanes>(x, q);
-      for (int l = 0; l < kLanes; ++l) c[t][l] = params_.dt * (q[l] + control_cost[l]);
+      for (int l = 0; l < kLanes; ++l) {
+        const float c = params_.dt * (q[l] + control_cost[l]);
+        total[l] += c;
+        if (per_step) per_step[t][l] = c;
+      }
     }
   }
 
-  // Turns per-step costs into the weighting cost of each step (in place):
-  // the whole sum for every t, or the cost-to-go from t.
-  void weighting_costs(float (&c)[T][kLanes]) const {
+  // The cost-to-go S_{t,k} from each step, in place (suffix sums).
+  static void cost_to_go(float (&c)[T][kLanes]) {
     alignas(64) float acc[kLanes] = {};
     for (int t = T - 1; t >= 0; --t)
       for (int l = 0; l < kLanes; ++l) {
         acc[l] += c[t][l];
         c[t][l] = acc[l];
       }
-    if (params_.weighting == Weighting::kWholeTrajectory)
-      for (int t = 1; t < T; ++t)
-        for (int l = 0; l < kLanes; ++l) c[t][l] = c[0][l];
   }
 
   static float sanitize(float s) { return dmath::is_finite(s) ? s : std::numeric_limits<float>::infinity(); }
 
   void rollout_block(const StateVector& x0, int b, int w) {
-    float(&c)[T][kLanes] = scratch_[w];
-    simulate_block(x0, b, c);
-    weighting_costs(c);
-    for (int l = 0; l < kLanes; ++l) {
-      const int k = b * kLanes + l;
-      if (k >= K) break;
-      cost_[k] = sanitize(c[0][l]);
-    }
-    if (params_.weighting == Weighting::kCostToGo)
-      for (int t = 0; t < T; ++t)
-        for (int l = 0; l < kLanes && b * kLanes + l < K; ++l) {
-          const float s = sanitize(c[t][l]);
-          if (s < ctg_min_[w][t]) ctg_min_[w][t] = s;
-        }
+    const bool ctg = params_.weighting == Weighting::kCostToGo;
+    alignas(64) float total[kLanes];
+    simulate_block(x0, b, ctg ? scratch_[w] : nullptr, total);
+    for (int l = 0; l < kLanes && b * kLanes + l < K; ++l) cost_[b * kLanes + l] = sanitize(total[l]);
+    if (!ctg) return;
+    cost_to_go(scratch_[w]);
+    for (int t = 0; t < T; ++t)
+      for (int l = 0; l < kLanes && b * kLanes + l < K; ++l) {
+        const float s = sanitize(scratch_[w][t][l]);
+        if (s < ctg_min_[w][t]) ctg_min_[w][t] = s;
+      }
   }
 
   // Minimum costs, the whole-trajectory weights and their statistics, in
@@ -227,8 +227,9 @@ class MppiCore {
   void accumulate_block(const StateVector& x0, int b, int w) {
     float(&c)[T][kLanes] = scratch_[w];
     if (params_.weighting == Weighting::kCostToGo) {
-      simulate_block(x0, b, c);  // the same rollout again: the same bits
-      weighting_costs(c);
+      alignas(64) float total[kLanes];
+      simulate_block(x0, b, c, total);  // the same rollout again: the same bits
+      cost_to_go(c);
     }
     GaussianLanes<kLanes> g;
     g.seed(params_.seed, step_, static_cast<std::uint64_t>(b) * kLanes);
