@@ -146,26 +146,28 @@ MPPI_VS_SCHEME(mppi::PbvsModel<mppi::PbvsVisibility::kNone>);
 MPPI_VS_SCHEME(mppi::PbvsModel<mppi::PbvsVisibility::kEq17>);
 MPPI_VS_SCHEME(mppi::PbvsModel<mppi::PbvsVisibility::kEq18>);
 
-#define MPPI_VS_GRID(K, T)                               \
-  BENCHMARK_TEMPLATE(BM_MppiStep, mppi::IbvsModel, K, T) \
-      ->ArgName("threads")                               \
-      ->Arg(1)                                           \
-      ->Unit(benchmark::kMillisecond)                    \
-      ->UseRealTime()
-MPPI_VS_GRID(100, 50);
-MPPI_VS_GRID(100, 175);
-MPPI_VS_GRID(100, 250);
-MPPI_VS_GRID(500, 50);
-MPPI_VS_GRID(500, 175);
-MPPI_VS_GRID(500, 250);
-MPPI_VS_GRID(1000, 50);
-MPPI_VS_GRID(1000, 175);
-MPPI_VS_GRID(1000, 250);
-MPPI_VS_GRID(2000, 50);
-MPPI_VS_GRID(2000, 250);
-MPPI_VS_GRID(4000, 50);
-MPPI_VS_GRID(4000, 175);
-MPPI_VS_GRID(4000, 250);
+// The K x T grid, one thread, for each scheme (PBVS without a visibility term;
+// its variants at the paper's size above).
+#define MPPI_VS_GRID_POINT(MODEL, K, T) \
+  BENCHMARK_TEMPLATE(BM_MppiStep, MODEL, K, T)->ArgName("threads")->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()
+#define MPPI_VS_GRID(MODEL)             \
+  MPPI_VS_GRID_POINT(MODEL, 100, 50);   \
+  MPPI_VS_GRID_POINT(MODEL, 100, 175);  \
+  MPPI_VS_GRID_POINT(MODEL, 100, 250);  \
+  MPPI_VS_GRID_POINT(MODEL, 500, 50);   \
+  MPPI_VS_GRID_POINT(MODEL, 500, 175);  \
+  MPPI_VS_GRID_POINT(MODEL, 500, 250);  \
+  MPPI_VS_GRID_POINT(MODEL, 1000, 50);  \
+  MPPI_VS_GRID_POINT(MODEL, 1000, 175); \
+  MPPI_VS_GRID_POINT(MODEL, 1000, 250); \
+  MPPI_VS_GRID_POINT(MODEL, 2000, 50);  \
+  MPPI_VS_GRID_POINT(MODEL, 2000, 250); \
+  MPPI_VS_GRID_POINT(MODEL, 4000, 50);  \
+  MPPI_VS_GRID_POINT(MODEL, 4000, 175); \
+  MPPI_VS_GRID_POINT(MODEL, 4000, 250)
+MPPI_VS_GRID(mppi::IbvsModel);
+MPPI_VS_GRID(mppi::Dvs3dModel);
+MPPI_VS_GRID(mppi::PbvsModel<mppi::PbvsVisibility::kNone>);
 
 BENCHMARK(BM_GaussianLanes);
 BENCHMARK(BM_ReferenceMppiIbvs)->Args({2000, 175})->Unit(benchmark::kMillisecond)->Iterations(3);

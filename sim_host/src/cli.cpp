@@ -48,6 +48,9 @@ MPPI (defaults: the paper's Table I):
                       of an unsupported pair for the list)
   --sigma s1 .. s6    variance of the control perturbations
                       (default 0.02 0.01 0.01 0.02 0.02 0.01)
+  --sigma-std s1 .. s6
+                      the same given as standard deviations (the other reading
+                      of the paper's Sigma_u: --sigma-std 0.02 0.01 0.01 0.02 0.02 0.01)
   --vmax V --wmax W   bounds |v_i| <= V [m/s], |w_i| <= W [rad/s] of the clamp
                       g(v) inside the dynamics (default none)
   --zmax Z            MPPI-IBVS 3D constraint: penalize depths beyond Z [m]
@@ -179,9 +182,12 @@ std::map<std::string, Handler> task_handlers() {
   };
   h["--joint-limits"] = [](Args& a, CliOptions& o) -> std::string {
     const std::string v = a.take() ? a.argv[a.i] : "";
-    if (v == "legacy") o.spec.robot.limits = afma6::JointLimits<double>::legacy();
-    else if (v == "visp37") o.spec.robot.limits = afma6::JointLimits<double>::visp37();
-    else return "--joint-limits expects legacy or visp37";
+    if (v == "legacy")
+      o.spec.robot.limits = afma6::JointLimits<double>::legacy();
+    else if (v == "visp37")
+      o.spec.robot.limits = afma6::JointLimits<double>::visp37();
+    else
+      return "--joint-limits expects legacy or visp37";
     return "";
   };
   return h;
@@ -208,22 +214,43 @@ void add_mppi_handlers(std::map<std::string, Handler>& h) {
     o.spec.mppi.sigma2 = s;
     return "";
   };
-  h["--vmax"] = [](Args& a, CliOptions& o) { return a.positive(o.spec.mppi.v_max) ? "" : "--vmax expects a number > 0"; };
-  h["--wmax"] = [](Args& a, CliOptions& o) { return a.positive(o.spec.mppi.w_max) ? "" : "--wmax expects a number > 0"; };
-  h["--zmax"] = [](Args& a, CliOptions& o) { return a.positive(o.spec.mppi.z_max) ? "" : "--zmax expects a depth > 0 [m]"; };
+  h["--sigma-std"] = [](Args& a, CliOptions& o) -> std::string {
+    Vec6<double> s;
+    if (!a.numbers(6, s.data())) return "--sigma-std expects 6 standard deviations";
+    for (int i = 0; i < 6; ++i)
+      if (!(s(i) > 0.0)) return "--sigma-std values must be > 0";
+    o.spec.mppi.sigma2 = s.cwiseProduct(s);
+    return "";
+  };
+  h["--vmax"] = [](Args& a, CliOptions& o) {
+    return a.positive(o.spec.mppi.v_max) ? "" : "--vmax expects a number > 0";
+  };
+  h["--wmax"] = [](Args& a, CliOptions& o) {
+    return a.positive(o.spec.mppi.w_max) ? "" : "--wmax expects a number > 0";
+  };
+  h["--zmax"] = [](Args& a, CliOptions& o) {
+    return a.positive(o.spec.mppi.z_max) ? "" : "--zmax expects a depth > 0 [m]";
+  };
   h["--visibility"] = [](Args& a, CliOptions& o) -> std::string {
     const std::string v = a.take() ? a.argv[a.i] : "";
-    if (v == "none") o.spec.mppi.visibility = mppi::PbvsVisibility::kNone;
-    else if (v == "eq17") o.spec.mppi.visibility = mppi::PbvsVisibility::kEq17;
-    else if (v == "eq18") o.spec.mppi.visibility = mppi::PbvsVisibility::kEq18;
-    else return "--visibility expects none, eq17 or eq18";
+    if (v == "none")
+      o.spec.mppi.visibility = mppi::PbvsVisibility::kNone;
+    else if (v == "eq17")
+      o.spec.mppi.visibility = mppi::PbvsVisibility::kEq17;
+    else if (v == "eq18")
+      o.spec.mppi.visibility = mppi::PbvsVisibility::kEq18;
+    else
+      return "--visibility expects none, eq17 or eq18";
     return "";
   };
   h["--weighting"] = [](Args& a, CliOptions& o) -> std::string {
     const std::string v = a.take() ? a.argv[a.i] : "";
-    if (v == "whole") o.spec.mppi.weighting = mppi::Weighting::kWholeTrajectory;
-    else if (v == "cost-to-go") o.spec.mppi.weighting = mppi::Weighting::kCostToGo;
-    else return "--weighting expects whole or cost-to-go";
+    if (v == "whole")
+      o.spec.mppi.weighting = mppi::Weighting::kWholeTrajectory;
+    else if (v == "cost-to-go")
+      o.spec.mppi.weighting = mppi::Weighting::kCostToGo;
+    else
+      return "--weighting expects whole or cost-to-go";
     return "";
   };
   h["--keep-nominal"] = [](Args&, CliOptions& o) {
@@ -273,7 +300,8 @@ CliParse parse_cli(int argc, char** argv, CliOptions& opt, std::string& err) {
   if (is_mppi(opt.spec.scheme) && !compiled(opt.spec.mppi.samples, opt.spec.mppi.horizon)) {
     err = "no compiled MPPI configuration K=" + std::to_string(opt.spec.mppi.samples) +
           " T=" + std::to_string(opt.spec.mppi.horizon) + "; compiled (K x T):";
-    for (const auto& kt : compiled_mppi_configs()) err += " " + std::to_string(kt.first) + "x" + std::to_string(kt.second);
+    for (const auto& kt : compiled_mppi_configs())
+      err += " " + std::to_string(kt.first) + "x" + std::to_string(kt.second);
     return CliParse::kError;
   }
   return CliParse::kOk;
