@@ -342,3 +342,19 @@ TEST(GaussianLanes, MatchesDoubleBoxMullerAndIsStandardNormal) {
   EXPECT_NEAR(sum / n, 0.0, 0.01);     // 320000 draws: std of the mean 0.0018
   EXPECT_NEAR(sum_sq / n, 1.0, 0.01);  // std of the variance estimate 0.0025
 }
+
+TEST(WeightExp, MatchesLibmOnNonPositiveArgumentsAndFlushesBelow87) {
+  double worst = 0.0;
+  for (int i = 0; i <= 100000; ++i) {
+    const float x = -87.0f * static_cast<float>(i) / 100000.0f;
+    const double want = std::exp(static_cast<double>(x));
+    const float got = weight_exp(x);
+    const double ulp = static_cast<double>(std::nextafter(static_cast<float>(want), 1e30f) - static_cast<float>(want));
+    worst = std::max(worst, std::abs(static_cast<double>(got) - want) / ulp);
+  }
+  EXPECT_LE(worst, 2.0);
+  EXPECT_EQ(weight_exp(0.0f), 1.0f);
+  EXPECT_EQ(weight_exp(-88.0f), 0.0f);
+  EXPECT_EQ(weight_exp(-std::numeric_limits<float>::infinity()), 0.0f);
+  EXPECT_EQ(weight_exp(std::numeric_limits<float>::quiet_NaN()), 0.0f);
+}

@@ -18,11 +18,13 @@
 #pragma once
 
 #include <cstdint>
+#include <cstring>
 #include <limits>
 
 #include "mppi_vs/firmware/mppi/executor.hpp"
 #include "mppi_vs/firmware/mppi/gaussian.hpp"
 #include "mppi_vs/firmware/mppi/params.hpp"
+#include "mppi_vs/firmware/mppi/weights.hpp"
 
 namespace mppi_vs::mppi {
 
@@ -215,7 +217,7 @@ class MppiCore {
     float sum = 0.0f, sum_sq = 0.0f;
     const float inv_lambda = 1.0f / params_.lambda;
     for (int k = 0; k < K; ++k) {
-      const float wk = dmath::exp(-(cost_[k] - s_min) * inv_lambda);
+      const float wk = weight_exp(-(cost_[k] - s_min) * inv_lambda);
       sum += wk;
       sum_sq += wk * wk;
     }
@@ -245,7 +247,7 @@ class MppiCore {
           const int k = b * kLanes + l;
           const float s = k >= K ? std::numeric_limits<float>::infinity()
                                  : (params_.weighting == Weighting::kCostToGo ? sanitize(c[t][l]) : cost_[k]);
-          weight[l] = dmath::exp(-(s - min_[t]) * inv_lambda);
+          weight[l] = weight_exp(-(s - min_[t]) * inv_lambda);
           weight_sum += weight[l];
         }
       }
