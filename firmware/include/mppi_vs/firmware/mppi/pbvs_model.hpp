@@ -33,6 +33,7 @@ struct PbvsModel {
   float x_max = 320.0f / 840.0f, y_max = 240.0f / 840.0f;  ///< normalized image half-size
   float w2 = 150.0f;  ///< eq. 18
   float p_star[3 * kNumPoints] = {};  ///< points in the desired camera frame [m]
+  Pose<float> cdMo;                   ///< desired object pose in the camera frame
 
   void set_target(const VisualTarget<float>& target, const CameraIntrinsics<float>& cam_hat) {
     for (int i = 0; i < kNumPoints; ++i)
@@ -89,8 +90,6 @@ struct PbvsModel {
       for (int l = 0; l < L; ++l) q[l] += w2 * sq[l];
     }
   }
-
-  Pose<float> cdMo;
 
  private:
   // Exponential barrier of eq. 17; a point behind the camera costs as much as

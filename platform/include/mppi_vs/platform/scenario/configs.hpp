@@ -26,13 +26,7 @@ struct Target {
 
 inline VisualTarget<float> target_of(const Target& t) {
   VisualTarget<float> v;
-  for (int i = 0; i < kNumPoints; ++i) {
-    v.uv[i] = Vec2<float>(t.uv[2 * i], t.uv[2 * i + 1]);
-    v.cP[i] = Vec3<float>(t.cP[3 * i], t.cP[3 * i + 1], t.cP[3 * i + 2]);
-  }
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) v.cdMo.R(r, c) = t.cdRo[3 * r + c];
-  v.cdMo.t = Vec3<float>(t.cdto[0], t.cdto[1], t.cdto[2]);
+  unpack(t.uv, t.cP, t.cdRo, t.cdto, v.uv, v.cP, v.cdMo);
   return v;
 }
 

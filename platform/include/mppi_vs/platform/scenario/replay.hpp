@@ -20,16 +20,23 @@ struct Step {
   float applied[6];          ///< twist the robot executed after this step's command [m/s, rad/s]
 };
 
+/// Points and pose from the flat arrays of a recording (rotation row major).
+inline void unpack(const float* uv, const float* cP, const float* R, const float* t,
+                   std::array<Vec2<float>, kNumPoints>& uv_out, std::array<Vec3<float>, kNumPoints>& cP_out,
+                   Pose<float>& pose) {
+  for (int i = 0; i < kNumPoints; ++i) {
+    uv_out[i] = Vec2<float>(uv[2 * i], uv[2 * i + 1]);
+    cP_out[i] = Vec3<float>(cP[3 * i], cP[3 * i + 1], cP[3 * i + 2]);
+  }
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) pose.R(r, c) = R[3 * r + c];
+  pose.t = Vec3<float>(t[0], t[1], t[2]);
+}
+
 inline FeatureFrame<float> frame_of(const Step& s, std::uint32_t sequence) {
   FeatureFrame<float> f;
   f.sequence = sequence;
-  for (int i = 0; i < kNumPoints; ++i) {
-    f.uv[i] = Vec2<float>(s.uv[2 * i], s.uv[2 * i + 1]);
-    f.cP[i] = Vec3<float>(s.cP[3 * i], s.cP[3 * i + 1], s.cP[3 * i + 2]);
-  }
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) f.cMo.R(r, c) = s.cRo[3 * r + c];
-  f.cMo.t = Vec3<float>(s.cto[0], s.cto[1], s.cto[2]);
+  unpack(s.uv, s.cP, s.cRo, s.cto, f.uv, f.cP, f.cMo);
   return f;
 }
 
