@@ -51,6 +51,9 @@ MPPI (defaults: the paper's Table I):
   --sigma-std s1 .. s6
                       the same given as standard deviations (the other reading
                       of the paper's Sigma_u: --sigma-std 0.02 0.01 0.01 0.02 0.02 0.01)
+  --cost-sigma c1 .. c6
+                      the Sigma of the control cost R = lambda/2 inv(Sigma), if
+                      it is to differ from the sampling variance (default: equal)
   --vmax V --wmax W   bounds |v_i| <= V [m/s], |w_i| <= W [rad/s] of the clamp
                       g(v) inside the dynamics (default none)
   --zmax Z            MPPI-IBVS 3D constraint: penalize depths beyond Z [m]
@@ -220,6 +223,14 @@ void add_mppi_handlers(std::map<std::string, Handler>& h) {
     for (int i = 0; i < 6; ++i)
       if (!(s(i) > 0.0)) return "--sigma-std values must be > 0";
     o.spec.mppi.sigma2 = s.cwiseProduct(s);
+    return "";
+  };
+  h["--cost-sigma"] = [](Args& a, CliOptions& o) -> std::string {
+    Vec6<double> s;
+    if (!a.numbers(6, s.data())) return "--cost-sigma expects 6 variances";
+    for (int i = 0; i < 6; ++i)
+      if (!(s(i) > 0.0)) return "--cost-sigma variances must be > 0";
+    o.spec.mppi.cost_sigma2 = s;
     return "";
   };
   h["--vmax"] = [](Args& a, CliOptions& o) {

@@ -27,6 +27,7 @@ mppi::MppiParams mppi_params(const TaskSpec& spec) {
   mppi::MppiParams p;
   p.lambda = static_cast<float>(effective_lambda(spec));
   if (m.sigma2) p.sigma2 = m.sigma2->cast<float>();
+  if (m.cost_sigma2) p.cost_sigma2 = m.cost_sigma2->cast<float>();
   p.set_bounds(static_cast<float>(m.v_max), static_cast<float>(m.w_max));
   p.dt = static_cast<float>(spec.dt);
   p.weighting = m.weighting;

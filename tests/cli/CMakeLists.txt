@@ -34,7 +34,8 @@ set_tests_properties(cli.mppi_unsupported_size PROPERTIES PASS_REGULAR_EXPRESSIO
 add_test(NAME cli.mppi_sigma_std COMMAND ${sim} --scheme mppi-3dvs --samples 32 --horizon 20 --duration 0.2
                                           --sigma-std 0.02 0.01 0.01 0.02 0.02 0.01 ${task113})
 set_tests_properties(cli.mppi_sigma_std PROPERTIES PASS_REGULAR_EXPRESSION "\"steps\":10")
-foreach(bad "--threads;5" "--visibility;eq19" "--sigma;1;2;3" "--sigma-std;0;1;1;1;1;1" "--vmax;0" "--weighting;best")
+foreach(bad "--threads;5" "--visibility;eq19" "--sigma;1;2;3" "--sigma-std;0;1;1;1;1;1" "--cost-sigma;1;1;1;1;1;-1" "--vmax;0"
+            "--weighting;best")
   string(MAKE_C_IDENTIFIER "${bad}" id)
   add_test(NAME cli.mppi_bad_${id} COMMAND sh -c "\"$0\" \"$@\" 2>&1; test $? -eq 2" ${sim} --scheme mppi-ibvs ${task113} ${bad})
 endforeach()

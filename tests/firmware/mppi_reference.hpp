@@ -34,7 +34,8 @@ struct ReferenceMppi {
     Eigen::VectorXd sigma(6), R(6);
     for (int j = 0; j < 6; ++j) {
       sigma(j) = std::sqrt(static_cast<double>(params.sigma2(j)));
-      R(j) = 0.5 * lambda / static_cast<double>(params.sigma2(j));
+      const float cost_var = params.cost_sigma2(j) > 0.0f ? params.cost_sigma2(j) : params.sigma2(j);
+      R(j) = 0.5 * lambda / static_cast<double>(cost_var);
     }
     std::vector<Eigen::MatrixXd> noise(static_cast<std::size_t>(K), Eigen::MatrixXd(T, 6));
     Eigen::MatrixXd c(K, T);  // dt * running cost of sample k at step t
@@ -50,13 +51,14 @@ struct ReferenceMppi {
         Eigen::VectorXd du(6), v(6);
         for (int j = 0; j < 6; ++j) {
           du(j) = (k == 0 && params.keep_nominal_sample) ? 0.0 : sigma(j) * static_cast<double>(z[j][0]);
-          v(j) = std::clamp(U(t, j) + du(j), static_cast<double>(params.u_min(j)), static_cast<double>(params.u_max(j)));
+          v(j) =
+              std::clamp(U(t, j) + du(j), static_cast<double>(params.u_min(j)), static_cast<double>(params.u_max(j)));
         }
         noise[static_cast<std::size_t>(k)].row(t) = du.transpose();
         x = dynamics(x, v, dt);
         const Eigen::VectorXd u = U.row(t).transpose();
-        const double control = 0.5 * (1.0 - 1.0 / static_cast<double>(params.nu)) * du.dot(R.cwiseProduct(du)) + u.dot(R.cwiseProduct(du)) +
-                               0.5 * u.dot(R.cwiseProduct(u));
+        const double control = 0.5 * (1.0 - 1.0 / static_cast<double>(params.nu)) * du.dot(R.cwiseProduct(du)) +
+                               u.dot(R.cwiseProduct(du)) + 0.5 * u.dot(R.cwiseProduct(u));
         c(k, t) = dt * (state_cost(x) + control);
       }
     }

@@ -187,6 +187,8 @@ TEST(MppiReference, IbvsAgreesWithReferenceWithSoftWeights) {
   p.keep_nominal_sample = true;
   p.set_bounds(0.5f, 0.3f);
   EXPECT_LT(max_relative_gap(p, InteractionCase::kCurrent), 2e-4);
+  p.cost_sigma2 << 0.5f, 0.4f, 0.3f, 0.2f, 0.1f, 0.05f;  // R from its own Sigma
+  EXPECT_LT(max_relative_gap(p, InteractionCase::kCurrent), 2e-4);
 }
 
 namespace {
@@ -276,6 +278,7 @@ TEST(MppiCore, InvalidParametersAreRejected) {
     p.u_max(0) = 0.2f;
   }));
   EXPECT_TRUE(rejected([](MppiParams& p) { p.u_max(4) = -1.0f; }));
+  EXPECT_TRUE(rejected([](MppiParams& p) { p.cost_sigma2(1) = -1.0f; }));
 }
 
 TEST(MppiCore, BadStateOrUnconfiguredGivesZero) {

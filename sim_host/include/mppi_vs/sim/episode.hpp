@@ -26,9 +26,10 @@ bool is_image_based(Scheme s);
 
 /// MPPI settings of a task; unset values take the paper's Table I defaults.
 struct MppiSpec {
-  int samples = 2000;  ///< K, one of the compiled configurations
-  int horizon = 175;   ///< T
-  std::optional<Vec6<double>> sigma2;  ///< variance of du
+  int samples = 2000;                                      ///< K, one of the compiled configurations
+  int horizon = 175;                                       ///< T
+  std::optional<Vec6<double>> sigma2;                      ///< variance of du
+  std::optional<Vec6<double>> cost_sigma2;                 ///< Sigma of R = lambda/2 inv(Sigma); default sigma2
   double v_max = std::numeric_limits<double>::infinity();  ///< |v_i| bound of g(v) [m/s]
   double w_max = std::numeric_limits<double>::infinity();  ///< |w_i| bound [rad/s]
   double z_max = std::numeric_limits<double>::infinity();  ///< IBVS 3D constraint on depths [m]

@@ -55,7 +55,7 @@ class MppiCore {
     model_ = model;
     for (int j = 0; j < 6; ++j) {
       sigma_[j] = dmath::sqrt(params.sigma2(j));
-      r_[j] = 0.5f * params.lambda / params.sigma2(j);  // R = lambda/2 inv(Sigma_u)
+      r_[j] = 0.5f * params.lambda / control_cost_variance(params, j);  // R = lambda/2 inv(Sigma_u)
     }
     reset();
     return Status::kOk;

@@ -20,6 +20,10 @@ struct MppiParams {
   float lambda = 100.0f;  ///< inverse temperature
   float nu = 1000.0f;     ///< exploration variance, only in the control cost
   Vec6<float> sigma2 = (Vec6<float>() << 0.02f, 0.01f, 0.01f, 0.02f, 0.02f, 0.01f).finished();  ///< variance of du
+  /// The Sigma in the control cost's R = lambda/2 inv(Sigma); zero (default)
+  /// means sigma2. Separate so that readings of the paper's Sigma_u that use
+  /// its numbers differently for sampling and for R can be run.
+  Vec6<float> cost_sigma2 = Vec6<float>::Zero();
   Vec6<float> u_min = Vec6<float>::Constant(-std::numeric_limits<float>::infinity());  ///< g(v) bounds [m/s, rad/s]
   Vec6<float> u_max = Vec6<float>::Constant(std::numeric_limits<float>::infinity());
   float dt = 0.02f;  ///< control period and rollout step [s]
@@ -36,13 +40,19 @@ struct MppiParams {
   }
 };
 
+/// The Sigma of R: cost_sigma2 where set, else sigma2.
+inline float control_cost_variance(const MppiParams& p, int i) {
+  return p.cost_sigma2(i) > 0.0f ? p.cost_sigma2(i) : p.sigma2(i);
+}
+
 inline Status validate(const MppiParams& p) {
   if (!(p.lambda > 0.0f) || !dmath::is_finite(p.lambda)) return Status::kInvalidParameter;
   if (!(p.nu >= 1.0f) || !dmath::is_finite(p.nu)) return Status::kInvalidParameter;
   if (!(p.dt > 0.0f) || !dmath::is_finite(p.dt)) return Status::kInvalidParameter;
   for (int i = 0; i < 6; ++i) {
     if (!(p.sigma2(i) > 0.0f) || !(p.sigma2(i) <= 1e4f)) return Status::kInvalidParameter;  // sigma <= 100
-    if (!(p.u_min(i) <= 0.0f) || !(p.u_max(i) >= 0.0f)) return Status::kInvalidParameter;   // NaN fails too
+    if (!(p.u_min(i) <= 0.0f) || !(p.u_max(i) >= 0.0f)) return Status::kInvalidParameter;  // NaN fails too
+    if (!(p.cost_sigma2(i) >= 0.0f) || !(p.cost_sigma2(i) <= 1e4f)) return Status::kInvalidParameter;
   }
   return Status::kOk;
 }
