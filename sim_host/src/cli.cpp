@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <functional>
+#include <initializer_list>
 #include <map>
 
 #include "mppi_vs/sim/controllers.hpp"
@@ -116,6 +117,28 @@ struct Args {
 
 using Handler = std::function<std::string(Args&, CliOptions&)>;  // returns an error or ""
 
+// One of a few named values: sets out, or returns err.
+template <class E>
+std::string choose(Args& a, std::initializer_list<std::pair<const char*, E>> names, E& out, const char* err) {
+  const std::string v = a.take() ? a.argv[a.i] : "";
+  for (const auto& n : names)
+    if (v == n.first) {
+      out = n.second;
+      return "";
+    }
+  return err;
+}
+
+// Six positive numbers; squared if they are standard deviations.
+std::string six_positive(Args& a, std::optional<Vec6<double>>& out, bool squared, const char* err) {
+  Vec6<double> s;
+  if (!a.numbers(6, s.data())) return err;
+  for (int i = 0; i < 6; ++i)
+    if (!(s(i) > 0.0)) return err;
+  out = squared ? Vec6<double>(s.cwiseProduct(s)) : s;
+  return "";
+}
+
 Pose<double> pose_from(const double* p) { return pose_from_paper(p[0], p[1], p[2], p[3], p[4], p[5]); }
 
 std::string pose_flag(Args& a, Pose<double>& pose, const char* flag) {
@@ -183,15 +206,10 @@ std::map<std::string, Handler> task_handlers() {
     o.spec.seed = o.spec.mppi.seed = static_cast<std::uint64_t>(n);
     return "";
   };
-  h["--joint-limits"] = [](Args& a, CliOptions& o) -> std::string {
-    const std::string v = a.take() ? a.argv[a.i] : "";
-    if (v == "legacy")
-      o.spec.robot.limits = afma6::JointLimits<double>::legacy();
-    else if (v == "visp37")
-      o.spec.robot.limits = afma6::JointLimits<double>::visp37();
-    else
-      return "--joint-limits expects legacy or visp37";
-    return "";
+  h["--joint-limits"] = [](Args& a, CliOptions& o) {
+    return choose<afma6::JointLimits<double>>(
+        a, {{"legacy", afma6::JointLimits<double>::legacy()}, {"visp37", afma6::JointLimits<double>::visp37()}},
+        o.spec.robot.limits, "--joint-limits expects legacy or visp37");
   };
   return h;
 }
@@ -209,29 +227,14 @@ void add_mppi_handlers(std::map<std::string, Handler>& h) {
     o.spec.mppi.horizon = static_cast<int>(n);
     return "";
   };
-  h["--sigma"] = [](Args& a, CliOptions& o) -> std::string {
-    Vec6<double> s;
-    if (!a.numbers(6, s.data())) return "--sigma expects 6 variances";
-    for (int i = 0; i < 6; ++i)
-      if (!(s(i) > 0.0)) return "--sigma variances must be > 0";
-    o.spec.mppi.sigma2 = s;
-    return "";
+  h["--sigma"] = [](Args& a, CliOptions& o) {
+    return six_positive(a, o.spec.mppi.sigma2, false, "--sigma expects 6 variances > 0");
   };
-  h["--sigma-std"] = [](Args& a, CliOptions& o) -> std::string {
-    Vec6<double> s;
-    if (!a.numbers(6, s.data())) return "--sigma-std expects 6 standard deviations";
-    for (int i = 0; i < 6; ++i)
-      if (!(s(i) > 0.0)) return "--sigma-std values must be > 0";
-    o.spec.mppi.sigma2 = s.cwiseProduct(s);
-    return "";
+  h["--sigma-std"] = [](Args& a, CliOptions& o) {
+    return six_positive(a, o.spec.mppi.sigma2, true, "--sigma-std expects 6 standard deviations > 0");
   };
-  h["--cost-sigma"] = [](Args& a, CliOptions& o) -> std::string {
-    Vec6<double> s;
-    if (!a.numbers(6, s.data())) return "--cost-sigma expects 6 variances";
-    for (int i = 0; i < 6; ++i)
-      if (!(s(i) > 0.0)) return "--cost-sigma variances must be > 0";
-    o.spec.mppi.cost_sigma2 = s;
-    return "";
+  h["--cost-sigma"] = [](Args& a, CliOptions& o) {
+    return six_positive(a, o.spec.mppi.cost_sigma2, false, "--cost-sigma expects 6 variances > 0");
   };
   h["--vmax"] = [](Args& a, CliOptions& o) {
     return a.positive(o.spec.mppi.v_max) ? "" : "--vmax expects a number > 0";
@@ -242,27 +245,17 @@ void add_mppi_handlers(std::map<std::string, Handler>& h) {
   h["--zmax"] = [](Args& a, CliOptions& o) {
     return a.positive(o.spec.mppi.z_max) ? "" : "--zmax expects a depth > 0 [m]";
   };
-  h["--visibility"] = [](Args& a, CliOptions& o) -> std::string {
-    const std::string v = a.take() ? a.argv[a.i] : "";
-    if (v == "none")
-      o.spec.mppi.visibility = mppi::PbvsVisibility::kNone;
-    else if (v == "eq17")
-      o.spec.mppi.visibility = mppi::PbvsVisibility::kEq17;
-    else if (v == "eq18")
-      o.spec.mppi.visibility = mppi::PbvsVisibility::kEq18;
-    else
-      return "--visibility expects none, eq17 or eq18";
-    return "";
+  h["--visibility"] = [](Args& a, CliOptions& o) {
+    return choose<mppi::PbvsVisibility>(a,
+                                        {{"none", mppi::PbvsVisibility::kNone},
+                                         {"eq17", mppi::PbvsVisibility::kEq17},
+                                         {"eq18", mppi::PbvsVisibility::kEq18}},
+                                        o.spec.mppi.visibility, "--visibility expects none, eq17 or eq18");
   };
-  h["--weighting"] = [](Args& a, CliOptions& o) -> std::string {
-    const std::string v = a.take() ? a.argv[a.i] : "";
-    if (v == "whole")
-      o.spec.mppi.weighting = mppi::Weighting::kWholeTrajectory;
-    else if (v == "cost-to-go")
-      o.spec.mppi.weighting = mppi::Weighting::kCostToGo;
-    else
-      return "--weighting expects whole or cost-to-go";
-    return "";
+  h["--weighting"] = [](Args& a, CliOptions& o) {
+    return choose<mppi::Weighting>(
+        a, {{"whole", mppi::Weighting::kWholeTrajectory}, {"cost-to-go", mppi::Weighting::kCostToGo}},
+        o.spec.mppi.weighting, "--weighting expects whole or cost-to-go");
   };
   h["--keep-nominal"] = [](Args&, CliOptions& o) {
     o.spec.mppi.keep_nominal_sample = true;
