@@ -47,14 +47,14 @@ MPPI (defaults: the paper's Table I):
                       samples and horizon steps, one of the compiled
                       configurations (default 2000 175; see the error message
                       of an unsupported pair for the list)
-  --sigma s1 .. s6    variance of the control perturbations
-                      (default 0.02 0.01 0.01 0.02 0.02 0.01)
-  --sigma-std s1 .. s6
-                      the same given as standard deviations (the other reading
-                      of the paper's Sigma_u: --sigma-std 0.02 0.01 0.01 0.02 0.02 0.01)
-  --cost-sigma c1 .. c6
-                      the Sigma of the control cost R = lambda/2 inv(Sigma), if
-                      it is to differ from the sampling variance (default: equal)
+  --sigma s1 .. s6    the paper's Sigma_u numbers (default Table I:
+                      0.02 0.01 0.01 0.02 0.02 0.01)
+  --sigma-reading std-cost|std|variance
+                      how they are used (the paper is ambiguous): std-cost
+                      (default) samples du with standard deviations s and
+                      builds the control cost R = lambda/2 inv(diag(s)); std
+                      uses s^2 for both; variance uses s for both (the reading
+                      of shared/reference/paper-protocol.md)
   --vmax V --wmax W   bounds |v_i| <= V [m/s], |w_i| <= W [rad/s] of the clamp
                       g(v) inside the dynamics (default none)
   --zmax Z            MPPI-IBVS 3D constraint: penalize depths beyond Z [m]
@@ -129,13 +129,13 @@ std::string choose(Args& a, std::initializer_list<std::pair<const char*, E>> nam
   return err;
 }
 
-// Six positive numbers; squared if they are standard deviations.
-std::string six_positive(Args& a, std::optional<Vec6<double>>& out, bool squared, const char* err) {
+// Six positive numbers.
+std::string six_positive(Args& a, Vec6<double>& out, const char* err) {
   Vec6<double> s;
   if (!a.numbers(6, s.data())) return err;
   for (int i = 0; i < 6; ++i)
-    if (!(s(i) > 0.0)) return err;
-  out = squared ? Vec6<double>(s.cwiseProduct(s)) : s;
+    if (!(s(i) > 0.0) || !(s(i) <= 100.0)) return err;
+  out = s;
   return "";
 }
 
@@ -228,13 +228,14 @@ void add_mppi_handlers(std::map<std::string, Handler>& h) {
     return "";
   };
   h["--sigma"] = [](Args& a, CliOptions& o) {
-    return six_positive(a, o.spec.mppi.sigma2, false, "--sigma expects 6 variances > 0");
+    return six_positive(a, o.spec.mppi.sigma_u, "--sigma expects 6 numbers in (0, 100]");
   };
-  h["--sigma-std"] = [](Args& a, CliOptions& o) {
-    return six_positive(a, o.spec.mppi.sigma2, true, "--sigma-std expects 6 standard deviations > 0");
-  };
-  h["--cost-sigma"] = [](Args& a, CliOptions& o) {
-    return six_positive(a, o.spec.mppi.cost_sigma2, false, "--cost-sigma expects 6 variances > 0");
+  h["--sigma-reading"] = [](Args& a, CliOptions& o) {
+    return choose<mppi::SigmaReading>(a,
+                                      {{"std-cost", mppi::SigmaReading::kStdDevAndCost},
+                                       {"std", mppi::SigmaReading::kStdDev},
+                                       {"variance", mppi::SigmaReading::kVariance}},
+                                      o.spec.mppi.sigma_reading, "--sigma-reading expects std-cost, std or variance");
   };
   h["--vmax"] = [](Args& a, CliOptions& o) {
     return a.positive(o.spec.mppi.v_max) ? "" : "--vmax expects a number > 0";

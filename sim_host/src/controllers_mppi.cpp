@@ -26,8 +26,7 @@ mppi::MppiParams mppi_params(const TaskSpec& spec) {
   const MppiSpec& m = spec.mppi;
   mppi::MppiParams p;
   p.lambda = static_cast<float>(effective_lambda(spec));
-  if (m.sigma2) p.sigma2 = m.sigma2->cast<float>();
-  if (m.cost_sigma2) p.cost_sigma2 = m.cost_sigma2->cast<float>();
+  mppi::set_sigma_u(p, m.sigma_u.cast<float>(), m.sigma_reading);
   p.set_bounds(static_cast<float>(m.v_max), static_cast<float>(m.w_max));
   p.dt = static_cast<float>(spec.dt);
   p.weighting = m.weighting;

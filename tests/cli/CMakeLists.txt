@@ -31,10 +31,11 @@ add_test(NAME cli.mppi_small_run COMMAND ${sim} --scheme mppi-ibvs --samples 32 
 set_tests_properties(cli.mppi_small_run PROPERTIES PASS_REGULAR_EXPRESSION "\"scheme\":\"mppi-ibvs\".*\"steps\":25")
 add_test(NAME cli.mppi_unsupported_size COMMAND sh -c "\"$0\" --scheme mppi-ibvs --samples 33 --horizon 20 --init 0.44 -0.23 -1.35 10.95 -20.48 -50.15 2>&1; echo exit=$?" ${sim})
 set_tests_properties(cli.mppi_unsupported_size PROPERTIES PASS_REGULAR_EXPRESSION "compiled \\(K x T\\):.*2000x175.*exit=2")
-add_test(NAME cli.mppi_sigma_std COMMAND ${sim} --scheme mppi-3dvs --samples 32 --horizon 20 --duration 0.2
-                                          --sigma-std 0.02 0.01 0.01 0.02 0.02 0.01 ${task113})
-set_tests_properties(cli.mppi_sigma_std PROPERTIES PASS_REGULAR_EXPRESSION "\"steps\":10")
-foreach(bad "--threads;5" "--visibility;eq19" "--sigma;1;2;3" "--sigma-std;0;1;1;1;1;1" "--cost-sigma;1;1;1;1;1;-1" "--vmax;0"
+# --sigma-reading must reach the controller: the two readings give different runs.
+add_test(NAME cli.mppi_sigma_reading_takes_effect COMMAND sh -c
+  "e() { \"$0\" \"$@\" | grep -o 'final_translation_error_m[^,]*'; }; a=$(e \"$@\"); b=$(e \"$@\" --sigma-reading variance); c=$(e \"$@\"); test -n \"$a\" && test \"$a\" = \"$c\" && test \"$a\" != \"$b\""
+  ${sim} --scheme mppi-3dvs --samples 32 --horizon 20 --duration 0.4 ${task113})
+foreach(bad "--threads;5" "--visibility;eq19" "--sigma;1;2;3" "--sigma;0;1;1;1;1;1" "--sigma-reading;half" "--vmax;0"
             "--weighting;best")
   string(MAKE_C_IDENTIFIER "${bad}" id)
   add_test(NAME cli.mppi_bad_${id} COMMAND sh -c "\"$0\" \"$@\" 2>&1; test $? -eq 2" ${sim} --scheme mppi-ibvs ${task113} ${bad})

@@ -28,8 +28,10 @@ bool is_image_based(Scheme s);
 struct MppiSpec {
   int samples = 2000;                                      ///< K, one of the compiled configurations
   int horizon = 175;                                       ///< T
-  std::optional<Vec6<double>> sigma2;                      ///< variance of du
-  std::optional<Vec6<double>> cost_sigma2;                 ///< Sigma of R = lambda/2 inv(Sigma); default sigma2
+  /// The paper's Sigma_u numbers (Table I: 0.02 0.01 0.01 0.02 0.02 0.01) and
+  /// how they are read (mppi::SigmaReading; default std-dev + cost Sigma).
+  Vec6<double> sigma_u = (Vec6<double>() << 0.02, 0.01, 0.01, 0.02, 0.02, 0.01).finished();
+  mppi::SigmaReading sigma_reading = mppi::SigmaReading::kStdDevAndCost;
   double v_max = std::numeric_limits<double>::infinity();  ///< |v_i| bound of g(v) [m/s]
   double w_max = std::numeric_limits<double>::infinity();  ///< |w_i| bound [rad/s]
   double z_max = std::numeric_limits<double>::infinity();  ///< IBVS 3D constraint on depths [m]

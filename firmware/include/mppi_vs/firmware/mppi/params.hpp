@@ -19,11 +19,13 @@ enum class Weighting : std::uint8_t {
 struct MppiParams {
   float lambda = 100.0f;  ///< inverse temperature
   float nu = 1000.0f;     ///< exploration variance, only in the control cost
-  Vec6<float> sigma2 = (Vec6<float>() << 0.02f, 0.01f, 0.01f, 0.02f, 0.02f, 0.01f).finished();  ///< variance of du
-  /// The Sigma in the control cost's R = lambda/2 inv(Sigma); zero (default)
-  /// means sigma2. Separate so that readings of the paper's Sigma_u that use
-  /// its numbers differently for sampling and for R can be run.
-  Vec6<float> cost_sigma2 = Vec6<float>::Zero();
+  /// Variance of du. Default: the paper's Table I numbers read as standard
+  /// deviations (0.02 m/s, 0.01 m/s, ...), squared; see sigma_u_reading() below.
+  Vec6<float> sigma2 = (Vec6<float>() << 4e-4f, 1e-4f, 1e-4f, 4e-4f, 4e-4f, 1e-4f).finished();
+  /// The Sigma of the control cost's R = lambda/2 inv(Sigma); zero means
+  /// sigma2. Default: Table I's numbers as they are, which is what code that
+  /// samples du = sigma * N(0,1) and builds R = lambda/2 / sigma computes.
+  Vec6<float> cost_sigma2 = (Vec6<float>() << 0.02f, 0.01f, 0.01f, 0.02f, 0.02f, 0.01f).finished();
   Vec6<float> u_min = Vec6<float>::Constant(-std::numeric_limits<float>::infinity());  ///< g(v) bounds [m/s, rad/s]
   Vec6<float> u_max = Vec6<float>::Constant(std::numeric_limits<float>::infinity());
   float dt = 0.02f;  ///< control period and rollout step [s]
@@ -39,6 +41,23 @@ struct MppiParams {
     }
   }
 };
+
+/// How the paper's Sigma_u numbers (Table I) become sigma2 and cost_sigma2.
+/// The paper is ambiguous; kStdDevAndCost is the default because it is the
+/// only reading under which the paper's lambdas reproduce its convergence
+/// (measured in issue 3's notes; README "MPPI" section).
+enum class SigmaReading : std::uint8_t {
+  kVariance = 0,        ///< sigma2 = cost_sigma2 = s (shared/reference/paper-protocol.md's reading)
+  kStdDev = 1,          ///< sigma2 = cost_sigma2 = s^2
+  kStdDevAndCost = 2,  ///< sigma2 = s^2, cost_sigma2 = s
+};
+
+/// Sets sigma2 and cost_sigma2 from the paper's numbers s (all > 0).
+inline void set_sigma_u(MppiParams& p, const Vec6<float>& s, SigmaReading reading) {
+  const Vec6<float> s2 = s.cwiseProduct(s);
+  p.sigma2 = reading == SigmaReading::kVariance ? s : s2;
+  p.cost_sigma2 = reading == SigmaReading::kStdDevAndCost ? s : p.sigma2;
+}
 
 /// The Sigma of R: cost_sigma2 where set, else sigma2.
 inline float control_cost_variance(const MppiParams& p, int i) {
