@@ -1,13 +1,23 @@
 # sim_host/: the simulated world (Afma6 gantry, camera) and the PC programs.
 add_library(mppi_vs_sim STATIC src/robot_sim.cpp src/camera_sim.cpp src/episode.cpp src/report.cpp
-  src/controllers.cpp src/controllers_mppi.cpp src/scenario_recorder.cpp)
+  src/controllers.cpp src/controllers_mppi.cpp src/scenario_recorder.cpp src/cli.cpp
+  src/campaign_files.cpp src/campaign_report.cpp src/campaign_table.cpp)
 find_package(Threads REQUIRED)
 target_include_directories(mppi_vs_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(mppi_vs_sim PUBLIC mppi_vs_platform Threads::Threads PRIVATE mppi_vs_warnings)
 
-add_executable(mppi_vs_sim_exe src/main.cpp src/cli.cpp)
+add_executable(mppi_vs_sim_exe src/main.cpp)
 set_target_properties(mppi_vs_sim_exe PROPERTIES OUTPUT_NAME mppi_vs_sim)
 target_link_libraries(mppi_vs_sim_exe PRIVATE mppi_vs_sim mppi_vs_warnings)
 
 add_executable(mppi_vs_gen_scenario src/gen_scenario.cpp)
 target_link_libraries(mppi_vs_gen_scenario PRIVATE mppi_vs_sim mppi_vs_warnings)
+
+# The campaign (issue 6): data files under data/campaign/, found by default
+# in the source tree.
+add_executable(mppi_vs_campaign src/campaign_main.cpp src/campaign_cli.cpp)
+target_compile_definitions(mppi_vs_campaign PRIVATE MPPI_VS_CAMPAIGN_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data/campaign")
+target_link_libraries(mppi_vs_campaign PRIVATE mppi_vs_sim mppi_vs_warnings)
+
+add_executable(mppi_vs_gen_poses src/gen_poses.cpp)
+target_link_libraries(mppi_vs_gen_poses PRIVATE mppi_vs_sim mppi_vs_warnings)

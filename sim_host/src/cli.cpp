@@ -1,4 +1,4 @@
-#include "cli.hpp"
+#include "mppi_vs/sim/cli.hpp"
 
 #include <cerrno>
 #include <cmath>
@@ -74,8 +74,12 @@ Output:
 
 Summary fields: converged, convergence_time_s (first time the error is below
 0.6 px for IBVS, 3 mm for 3DVS and PBVS; null if never), r_lm, p_out, r_jl
-(0/1, the paper's failure flags), success, final_translation_error_m,
-final_rotation_error_deg, steps.
+(0/1, the paper's exclusive outcome classes: p_out if a point left the image,
+the robot then stops; else success if the final pose meets the R_LM test
+MSE1 < 1e-5 m^2, MSE2 < 1e-4 rad^2; else r_jl if the robot stopped on a joint
+limit at some time; else r_lm), joint_limit_stop_steps (steps stopped on a
+limit, also when the controller got away), success,
+final_translation_error_m, final_rotation_error_deg, steps.
 
 Exit status: 0 on a completed run (whatever its outcome), 2 on bad arguments
 or an initial pose that cannot be reached or does not see all four points.
@@ -288,10 +292,11 @@ bool compiled(int K, int T) {
 
 }  // namespace
 
-CliParse parse_cli(int argc, char** argv, CliOptions& opt, std::string& err) {
+namespace {
+
+CliParse parse_flags(int argc, char** argv, CliOptions& opt, std::string& err) {
   auto handlers = task_handlers();
   add_mppi_handlers(handlers);
-  opt.spec.oMc_desired = paper_desired_pose_1<double>();
   for (Args a{argc, argv, 1}; a.i < argc; ++a.i) {
     const std::string flag = argv[a.i];
     if (flag == "--help" || flag == "-h") return CliParse::kHelp;
@@ -300,8 +305,6 @@ CliParse parse_cli(int argc, char** argv, CliOptions& opt, std::string& err) {
     err = it->second(a, opt);
     if (!err.empty()) return CliParse::kError;
   }
-  if (!opt.have_scheme) return err = "--scheme is required", CliParse::kError;
-  if (!opt.have_init) return err = "--init is required", CliParse::kError;
   if (is_mppi(opt.spec.scheme) && !compiled(opt.spec.mppi.samples, opt.spec.mppi.horizon)) {
     err = "no compiled MPPI configuration K=" + std::to_string(opt.spec.mppi.samples) +
           " T=" + std::to_string(opt.spec.mppi.horizon) + "; compiled (K x T):";
@@ -310,6 +313,27 @@ CliParse parse_cli(int argc, char** argv, CliOptions& opt, std::string& err) {
     return CliParse::kError;
   }
   return CliParse::kOk;
+}
+
+}  // namespace
+
+CliParse parse_cli(int argc, char** argv, CliOptions& opt, std::string& err) {
+  opt.spec.oMc_desired = paper_desired_pose_1<double>();
+  const CliParse parsed = parse_flags(argc, argv, opt, err);
+  if (parsed != CliParse::kOk) return parsed;
+  if (!opt.have_scheme) return err = "--scheme is required", CliParse::kError;
+  if (!opt.have_init) return err = "--init is required", CliParse::kError;
+  return CliParse::kOk;
+}
+
+bool apply_task_flags(const std::vector<std::string>& tokens, CliOptions& opt, std::string& err) {
+  std::vector<std::string> words{"task"};  // argv[0]
+  words.insert(words.end(), tokens.begin(), tokens.end());
+  std::vector<char*> argv;
+  for (std::string& w : words) argv.push_back(w.data());
+  const CliParse parsed = parse_flags(static_cast<int>(argv.size()), argv.data(), opt, err);
+  if (parsed == CliParse::kHelp) err = "--help is not a task flag";
+  return parsed == CliParse::kOk;
 }
 
 }  // namespace mppi_vs::sim

@@ -59,16 +59,36 @@ double feature_error(Scheme s, const CameraView& view, const VisualTarget<double
   return std::sqrt(sq);
 }
 
-// R_LM test on e = oPc - oPc*: MSE1 = (2/6)|e_t|^2 < 1e-5, MSE2 = (2/6)|e_r|^2 < 1e-4.
-void score_final_pose(const Pose<double>& oMc, const Pose<double>& oMcd, EpisodeResult& r) {
+// The R_LM test on e = oPc - oPc*: MSE1 = (2/6)|e_t|^2 < 1e-5 [m^2] and
+// MSE2 = (2/6)|e_r|^2 < 1e-4 [rad^2], e_r the difference of the theta-u vectors.
+bool pose_at_goal(const Pose<double>& oMc, const Pose<double>& oMcd) {
   const Vec3<double> e_t = oMc.t - oMcd.t;
   const Vec3<double> e_r = thetau_from_rotation(oMc.R) - thetau_from_rotation(oMcd.R);
-  r.final_translation_error_m = e_t.norm();
-  r.final_rotation_error_deg = rad2deg(thetau_from_rotation<double>(oMcd.R.transpose() * oMc.R).norm());
-  const bool at_goal = (2.0 / 6.0) * e_t.squaredNorm() < 1e-5 && (2.0 / 6.0) * e_r.squaredNorm() < 1e-4;
-  r.r_lm = !r.p_out && !r.r_jl && !at_goal;
-  r.success = !r.r_lm && !r.p_out && !r.r_jl;
+  return (2.0 / 6.0) * e_t.squaredNorm() < 1e-5 && (2.0 / 6.0) * e_r.squaredNorm() < 1e-4;
 }
+
+void score_final_pose(const Pose<double>& oMc, const Pose<double>& oMcd, EpisodeResult& r) {
+  r.final_translation_error_m = (oMc.t - oMcd.t).norm();
+  r.final_rotation_error_deg = rad2deg(thetau_from_rotation<double>(oMcd.R.transpose() * oMc.R).norm());
+  r.success = !r.p_out && pose_at_goal(oMc, oMcd);
+  r.r_jl = !r.p_out && !r.success && r.joint_limit_stop_steps > 0;
+  r.r_lm = !r.p_out && !r.success && !r.r_jl;
+  r.failure = r.p_out ? "p_out" : r.success ? "none" : r.r_jl ? "r_jl" : "r_lm";
+}
+
+// Early-stop bookkeeping (run_episode's comment): consecutive steps at the
+// goal and on a joint limit.
+struct Settling {
+  int at_goal = 0, on_limit = 0, hold = 0;
+  bool deterministic_law = false;  // classical law, noise-free features
+
+  // True when the episode can end before step k + 1.
+  bool update(bool converged, bool goal, bool limit_stop) {
+    at_goal = converged && goal ? at_goal + 1 : 0;
+    on_limit = limit_stop ? on_limit + 1 : 0;
+    return (deterministic_law && on_limit > 1) || on_limit > hold || at_goal > hold;
+  }
+};
 
 VisualTarget<float> to_float(const VisualTarget<double>& t) {
   VisualTarget<float> f;
@@ -126,6 +146,9 @@ std::optional<EpisodeResult> run_episode(const TaskSpec& spec, std::vector<Traje
   EpisodeResult r;
   const int n_steps = static_cast<int>(std::lround(spec.duration_s / spec.dt));
   const double threshold = convergence_threshold(spec.scheme);
+  Settling settling;
+  settling.hold = static_cast<int>(std::lround(spec.early_stop_hold_s / spec.dt));
+  settling.deterministic_law = !is_mppi(spec.scheme) && !(spec.noise.pixel_px > 0.0 || spec.noise.point_m > 0.0);
   for (int k = 0; k < n_steps; ++k) {
     const Pose<double> oMc = w.robot.camera_pose();
     const CameraView view = w.camera.view(oMc);
@@ -143,13 +166,18 @@ std::optional<EpisodeResult> run_episode(const TaskSpec& spec, std::vector<Traje
     const Vec6<double> v_c = tick.command.cast<double>();
     const RobotStepReport rep = w.robot.step(v_c, spec.dt);
     w.actuator.report_applied(w.robot.applied_camera_twist().cast<float>());
-    r.r_jl = r.r_jl || rep.joint_limit_stop;
+    r.joint_limit_stop_steps += rep.joint_limit_stop;
     r.max_compute_ms = std::max(r.max_compute_ms, static_cast<double>(tick.compute_ns) * 1e-6);
     ++r.steps;
     if (trajectory)
       trajectory->push_back(TrajectorySample{k * spec.dt, w.robot.joints(), v_c, oMc, view.uv, r.final_feature_error,
                                              tick.status, rep.joint_limit_stop, w.controller->effective_samples(),
                                              static_cast<double>(tick.compute_ns) * 1e-6});
+    const bool goal = pose_at_goal(w.robot.camera_pose(), spec.oMc_desired);
+    if (settling.update(r.converged, goal, rep.joint_limit_stop) && spec.early_stop && k + 1 < n_steps) {
+      r.stopped_early = true;
+      break;
+    }
   }
   score_final_pose(w.robot.camera_pose(), spec.oMc_desired, r);
   return r;

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "cli.hpp"
+#include "mppi_vs/sim/cli.hpp"
 #include "mppi_vs/sim/episode.hpp"
 #include "mppi_vs/sim/report.hpp"
 

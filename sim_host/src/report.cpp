@@ -26,6 +26,7 @@ std::string summary_json(const TaskSpec& spec, const EpisodeResult& r) {
   s += ",\"converged\":" + std::string(r.converged ? "true" : "false");
   s += ",\"convergence_time_s\":" + (r.convergence_time_s ? num(*r.convergence_time_s) : std::string("null"));
   s += ",\"r_lm\":" + std::string(flag(r.r_lm)) + ",\"p_out\":" + flag(r.p_out) + ",\"r_jl\":" + flag(r.r_jl);
+  s += ",\"joint_limit_stop_steps\":" + std::to_string(r.joint_limit_stop_steps);
   s += ",\"success\":" + std::string(r.success ? "true" : "false");
   s += ",\"final_translation_error_m\":" + num(r.final_translation_error_m);
   s += ",\"final_rotation_error_deg\":" + num(r.final_rotation_error_deg);

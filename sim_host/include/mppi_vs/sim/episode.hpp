@@ -26,8 +26,8 @@ bool is_image_based(Scheme s);
 
 /// MPPI settings of a task; unset values take the paper's Table I defaults.
 struct MppiSpec {
-  int samples = 2000;                                      ///< K, one of the compiled configurations
-  int horizon = 175;                                       ///< T
+  int samples = 2000;  ///< K, one of the compiled configurations
+  int horizon = 175;   ///< T
   /// The paper's Sigma_u numbers (Table I: 0.02 0.01 0.01 0.02 0.02 0.01) and
   /// how they are read (mppi::SigmaReading; default std-dev + cost Sigma).
   Vec6<double> sigma_u = (Vec6<double>() << 0.02, 0.01, 0.01, 0.02, 0.02, 0.01).finished();
@@ -60,6 +60,10 @@ struct TaskSpec {
   CalibrationError calibration;
   std::uint64_t seed = 1;
   RobotSimParams robot;
+  /// Campaign early stop (see EarlyStop in run_episode): end the episode at a
+  /// joint-limit stop, or once the pose has met the R_LM test for hold_s.
+  bool early_stop = false;
+  double early_stop_hold_s = 10.0;  ///< [s]
 };
 
 /// One control period of the trajectory.
@@ -76,18 +80,26 @@ struct TrajectorySample {
   double compute_ms = 0.0;         ///< controller time of the step [ms]
 };
 
+/// The paper's outcome classes (Section IV-A) are exclusive: P_out if a point
+/// left the image (the robot stops at once, the episode ends); else success
+/// if the final pose meets the R_LM test; else R_JL if the robot was stopped
+/// on a joint limit at some time (the paper's task #45: MPPI-IBVS touches the
+/// q2 limit at 3.16 s, escapes at 5.8 s and counts as a success); else R_LM.
 struct EpisodeResult {
   bool converged = false;                    ///< the convergence rule held at some step
   std::optional<double> convergence_time_s;  ///< first time it held
-  bool r_lm = false;                         ///< final pose not within the MSE thresholds (local minimum)
-  bool p_out = false;                        ///< a point left the image (the robot stopped)
-  bool r_jl = false;                         ///< a joint-limit stop occurred
+  bool r_lm = false;                         ///< failure: final pose outside the MSE thresholds (local minimum)
+  bool p_out = false;                        ///< failure: a point left the image (the robot stopped)
+  bool r_jl = false;                         ///< failure: not at the goal, after a joint-limit stop
   bool success = false;
+  const char* failure = "none";    ///< "none", "p_out", "r_jl" or "r_lm": the flag that is set
+  int joint_limit_stop_steps = 0;  ///< steps on which the robot stopped on a limit (whatever the outcome)
   double final_translation_error_m = 0.0;
   double final_rotation_error_deg = 0.0;
   double final_feature_error = 0.0;
   double max_compute_ms = 0.0;  ///< slowest control step [ms]
   int steps = 0;
+  bool stopped_early = false;  ///< ended by TaskSpec::early_stop before duration_s
 };
 
 /// Convergence rule: |e| < 0.6 px on the 8 pixel errors (IBVS), |e| < 3 mm on
@@ -99,6 +111,14 @@ double convergence_threshold(Scheme s);
 double effective_lambda(const TaskSpec& spec);
 
 /// Runs the episode; appends one sample per period to trajectory if given.
+/// With spec.early_stop the episode ends (stopped_early) when its outcome is
+/// fixed or, heuristically, settled: (a) a classical law on noise-free
+/// features stopped on a joint limit (the same inputs then give the same
+/// command forever); (b) the robot has sat on a joint limit for
+/// early_stop_hold_s (scored as it stands: R_JL); (c) the convergence rule has
+/// held and the pose has met the R_LM test at every step for
+/// early_stop_hold_s (scored: success). (b) and (c) are heuristics for a
+/// stochastic controller; the campaign measures them against full runs.
 /// Returns nullopt (and says why in error) if the task cannot start: the
 /// initial pose is out of the robot's reach or a point is outside the image.
 std::optional<EpisodeResult> run_episode(const TaskSpec& spec, std::vector<TrajectorySample>* trajectory,

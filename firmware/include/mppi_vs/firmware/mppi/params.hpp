@@ -47,8 +47,8 @@ struct MppiParams {
 /// only reading under which the paper's lambdas reproduce its convergence
 /// (measured in issue 3's notes; README "MPPI" section).
 enum class SigmaReading : std::uint8_t {
-  kVariance = 0,        ///< sigma2 = cost_sigma2 = s (shared/reference/paper-protocol.md's reading)
-  kStdDev = 1,          ///< sigma2 = cost_sigma2 = s^2
+  kVariance = 0,       ///< sigma2 = cost_sigma2 = s (shared/reference/paper-protocol.md's reading)
+  kStdDev = 1,         ///< sigma2 = cost_sigma2 = s^2
   kStdDevAndCost = 2,  ///< sigma2 = s^2, cost_sigma2 = s
 };
 
@@ -70,7 +70,7 @@ inline Status validate(const MppiParams& p) {
   if (!(p.dt > 0.0f) || !dmath::is_finite(p.dt)) return Status::kInvalidParameter;
   for (int i = 0; i < 6; ++i) {
     if (!(p.sigma2(i) > 0.0f) || !(p.sigma2(i) <= 1e4f)) return Status::kInvalidParameter;  // sigma <= 100
-    if (!(p.u_min(i) <= 0.0f) || !(p.u_max(i) >= 0.0f)) return Status::kInvalidParameter;  // NaN fails too
+    if (!(p.u_min(i) <= 0.0f) || !(p.u_max(i) >= 0.0f)) return Status::kInvalidParameter;   // NaN fails too
     if (!(p.cost_sigma2(i) >= 0.0f) || !(p.cost_sigma2(i) <= 1e4f)) return Status::kInvalidParameter;
   }
   return Status::kOk;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "mppi_vs/sim/episode.hpp"
 
@@ -19,6 +20,11 @@ enum class CliParse { kOk, kHelp, kError };
 
 /// Fills opt from argv; on kError, err says what is wrong.
 CliParse parse_cli(int argc, char** argv, CliOptions& opt, std::string& err);
+
+/// Applies task flags of mppi_vs_sim (the same syntax, e.g. "--scheme
+/// mppi-ibvs --case 2 --duration 90") to opt without requiring --init: the
+/// campaign's test file uses them. False with the reason in err.
+bool apply_task_flags(const std::vector<std::string>& tokens, CliOptions& opt, std::string& err);
 const char* cli_help();
 
 }  // namespace mppi_vs::sim

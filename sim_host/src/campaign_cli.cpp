@@ -1,0 +1,170 @@
+#include "campaign_cli.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <thread>
+
+namespace mppi_vs::sim {
+
+const char* campaign_help() {
+  return R"(Usage: mppi_vs_campaign [options]
+       mppi_vs_campaign --merge --report FILE.md [--tests SET] FILE.jsonl...
+
+Runs the paper's simulated evaluation (Section IV, Table II): every chosen
+test on every chosen initial pose, in parallel, one JSON line per episode,
+and a Markdown report with our R_LM / P_out / R_JL / N_success / S_rate
+beside the paper's and the convergence-time statistics.
+
+Data (defaults: the committed files under sim_host/data/campaign/):
+  --tests-file F      tests, one per Table II row:
+                      id;description;mppi_vs_sim flags;paper R_LM;P_out;R_JL;N_success
+  --poses-file F      initial camera poses oPc: id,tx,ty,tz [m],tux,tuy,tuz [deg]
+                      (made by mppi_vs_gen_poses)
+  --tests SET         test ids, e.g. all (default), 1-5,8, 26
+  --poses SET         pose ids, e.g. all (default), 1-10, 113
+  --extra "FLAGS"     mppi_vs_sim flags applied after every test's own, e.g.
+                      "--samples 32 --horizon 20 --duration 2" (smoke runs)
+
+Running:
+  --jobs N            episodes run at once (default: the machine's cores);
+                      each MPPI episode uses one thread
+  --shard i/N         run only shard i of N (1-based): every N-th episode of
+                      the (test, pose) plan, starting at the i-th. Shards are
+                      disjoint and together are the whole plan
+  --out FILE          append the JSON lines to FILE (default stdout); episodes
+                      already in FILE are skipped, so a killed run resumes
+  --report FILE       write the Markdown report of FILE's episodes (with --out)
+  --no-early-stop     run every episode for its full duration
+  --hold S            early-stop hold time [s] (default 10)
+  --progress          progress bar on stderr (default: when stderr is a terminal)
+  --quiet             no progress bar
+
+Merging: --merge --report FILE.md F1.jsonl F2.jsonl ... joins shard outputs
+(a repeated (test, pose) keeps the first) into the report a single run
+gives: the report depends only on the episodes' outcomes, and wall times
+appear only in its last section.
+
+Early stop (on by default): an episode ends when its outcome is fixed: a
+classical law on noise-free features stopped on a joint limit (it then
+commands the same twist forever: R_JL); and, heuristically, when an MPPI
+robot has sat on a joint limit for the hold time (scored R_JL: the paper's
+MPPI-IBVS escaped one after 2.6 s), or when the episode has converged and the
+camera pose has met the R_LM test (MSE1 < 1e-5 m^2, MSE2 < 1e-4 rad^2) at
+every step for the hold time (scored a success). results/paper-table.md
+compares the heuristics with full runs.
+
+JSON line fields: test, pose, scheme, success, failure (none, p_out, r_jl,
+r_lm), r_lm, p_out, r_jl (the same class as flags: P_out if a point left the
+image; else success if the final pose meets the R_LM test; else R_JL if the
+robot stopped on a joint limit at some time; else R_LM),
+joint_limit_stop_steps, convergence_time_s (null if never), final_translation_error_m,
+final_rotation_error_deg, steps, stopped_early, wall_s.
+
+Spreading shards: GNU parallel on one machine or over ssh,
+  parallel mppi_vs_campaign --jobs 1 --shard {}/8 --out shard{}.jsonl ::: $(seq 8)
+or a Slurm job array (#SBATCH --array=1-64) running
+  mppi_vs_campaign --jobs $SLURM_CPUS_PER_TASK --shard $SLURM_ARRAY_TASK_ID/64 --out shard$SLURM_ARRAY_TASK_ID.jsonl
+then: mppi_vs_campaign --merge --report table.md shard*.jsonl
+
+Exit status: 0 when every episode ran, 1 if one could not start or a file
+cannot be written, 2 on bad arguments or data files.
+)";
+}
+
+namespace {
+
+bool to_int(const char* s, int lo, int hi, int& out) {
+  if (!s) return false;
+  char* end = nullptr;
+  errno = 0;
+  const long v = std::strtol(s, &end, 10);
+  if (end == s || *end != '\0' || errno != 0 || v < lo || v > hi) return false;
+  out = static_cast<int>(v);
+  return true;
+}
+
+bool parse_shard(const std::string& s, CampaignOptions& opt) {
+  const auto slash = s.find('/');
+  if (slash == std::string::npos) return false;
+  const std::string a = s.substr(0, slash), b = s.substr(slash + 1);
+  return to_int(a.c_str(), 1, 1000000, opt.shard_index) && to_int(b.c_str(), 1, 1000000, opt.shard_count) &&
+         opt.shard_index <= opt.shard_count;
+}
+
+// One flag with its value; "" or an error.
+std::string apply(const std::string& flag, const char* value, CampaignOptions& opt) {
+  const std::string v = value ? value : "";
+  if (flag == "--tests-file")
+    opt.tests_path = v;
+  else if (flag == "--poses-file")
+    opt.poses_path = v;
+  else if (flag == "--tests")
+    opt.test_set = v;
+  else if (flag == "--poses")
+    opt.pose_set = v;
+  else if (flag == "--extra")
+    opt.extra_args = v;
+  else if (flag == "--out")
+    opt.out_path = v;
+  else if (flag == "--report")
+    opt.report_path = v;
+  else if (flag == "--jobs")
+    return to_int(value, 1, 1024, opt.jobs) ? "" : "--jobs expects 1..1024";
+  else if (flag == "--shard")
+    return parse_shard(v, opt) ? "" : "--shard expects i/N with 1 <= i <= N";
+  else if (flag == "--hold") {
+    char* end = nullptr;
+    opt.hold_s = value ? std::strtod(value, &end) : -1.0;
+    return value && *end == '\0' && opt.hold_s >= 0.0 && opt.hold_s <= 1e4 ? "" : "--hold expects seconds in [0, 1e4]";
+  } else
+    return "unknown argument '" + flag + "'";
+  return v.empty() ? flag + " expects a value" : "";
+}
+
+}  // namespace
+
+CliParse parse_campaign_cli(int argc, char** argv, CampaignOptions& opt, std::string& err) {
+  opt.tests_path = std::string(MPPI_VS_CAMPAIGN_DATA) + "/tests.csv";
+  opt.poses_path = std::string(MPPI_VS_CAMPAIGN_DATA) + "/poses.csv";
+  opt.jobs = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  for (int i = 1; i < argc; ++i) {
+    const std::string flag = argv[i];
+    if (flag == "--help" || flag == "-h") return CliParse::kHelp;
+    if (flag == "--merge")
+      opt.merge = true;
+    else if (flag == "--no-early-stop")
+      opt.early_stop = false;
+    else if (flag == "--progress")
+      opt.progress = true;
+    else if (flag == "--quiet")
+      opt.progress = false;
+    else if (opt.merge && flag.rfind("--", 0) != 0)
+      opt.inputs.push_back(flag);
+    else if (!(err = apply(flag, i + 1 < argc ? argv[++i] : nullptr, opt)).empty())
+      return CliParse::kError;
+  }
+  if (opt.merge && (opt.inputs.empty() || opt.report_path.empty()))
+    return err = "--merge needs --report FILE and at least one JSON-line file", CliParse::kError;
+  if (!opt.merge && !opt.report_path.empty() && opt.out_path.empty())
+    return err = "--report needs --out (the report is made from that file)", CliParse::kError;
+  return CliParse::kOk;
+}
+
+bool resolve_id_sets(CampaignOptions& opt, const std::vector<CampaignTest>& tests, size_t n_poses, std::string& err) {
+  int max_test = 0;
+  for (const CampaignTest& t : tests) max_test = std::max(max_test, t.id);
+  const auto test_ids = parse_id_set(opt.test_set, max_test);
+  const auto pose_ids = parse_id_set(opt.pose_set, static_cast<int>(n_poses));
+  if (!test_ids) return err = "--tests: not a set of ids in 1.." + std::to_string(max_test), false;
+  if (!pose_ids) return err = "--poses: not a set of ids in 1.." + std::to_string(n_poses), false;
+  opt.test_ids.clear();
+  for (int id : *test_ids)
+    if (std::any_of(tests.begin(), tests.end(), [id](const CampaignTest& t) { return t.id == id; }))
+      opt.test_ids.push_back(id);
+  opt.pose_ids = *pose_ids;
+  return true;
+}
+
+}  // namespace mppi_vs::sim
