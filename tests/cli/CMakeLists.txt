@@ -40,3 +40,16 @@ foreach(bad "--threads;5" "--visibility;eq19" "--sigma;1;2;3" "--sigma;0;1;1;1;1
   string(MAKE_C_IDENTIFIER "${bad}" id)
   add_test(NAME cli.mppi_bad_${id} COMMAND sh -c "\"$0\" \"$@\" 2>&1; test $? -eq 2" ${sim} --scheme mppi-ibvs ${task113} ${bad})
 endforeach()
+
+# mppi_vs_campaign: a smoke campaign end to end, sharded and merged with GNU
+# parallel; --help; bad arguments exit 2.
+set(campaign $<TARGET_FILE:mppi_vs_campaign>)
+add_test(NAME cli.campaign_smoke_two_shards_merge_to_the_single_run
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/smoke_campaign.sh ${campaign} ${CMAKE_CURRENT_BINARY_DIR}/smoke_campaign)
+add_test(NAME cli.campaign_help COMMAND ${campaign} --help)
+set_tests_properties(cli.campaign_help PROPERTIES PASS_REGULAR_EXPRESSION "--shard i/N.*Early stop.*Slurm")
+foreach(bad "--shard;3/2" "--shard;0/2" "--tests;99" "--poses;0" "--jobs;0" "--report;x.md" "--merge;--report;x.md"
+            "--extra;--scheme nope" "--frobnicate")
+  string(MAKE_C_IDENTIFIER "${bad}" id)
+  add_test(NAME cli.campaign_bad_${id} COMMAND sh -c "\"$0\" \"$@\" 2>&1; test $? -eq 2" ${campaign} ${bad})
+endforeach()
