@@ -26,6 +26,8 @@ Data (defaults: the committed files under sim_host/data/campaign/):
   --poses SET         pose ids, e.g. all (default), 1-10, 113
   --extra "FLAGS"     mppi_vs_sim flags applied after every test's own, e.g.
                       "--samples 32 --horizon 20 --duration 2" (smoke runs)
+                      An episode's seed (MPPI streams, sensor noise) is
+                      1000 x the test's --seed (default 1) + the pose id.
 
 Running:
   --jobs N            episodes run at once (default: the machine's cores);

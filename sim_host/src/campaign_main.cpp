@@ -68,6 +68,7 @@ struct Run {
   void run_one(const EpisodeKey& key) {
     TaskSpec spec = test(key.test).spec;
     spec.oMc_init = poses[static_cast<size_t>(key.pose - 1)].oMc;
+    spec.seed = spec.mppi.seed = episode_seed(spec.seed, key.pose);
     spec.early_stop = opt.early_stop;
     spec.early_stop_hold_s = opt.hold_s;
     std::string err;

@@ -3,6 +3,7 @@
 // JSON line per episode, and the Markdown report beside the paper's numbers.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -54,6 +55,15 @@ struct EpisodeKey {
 /// plan and get the same mix of tests.
 std::vector<EpisodeKey> plan_episodes(const std::vector<int>& tests, const std::vector<int>& poses, int shard_index,
                                       int shard_count);
+
+/// The seed of an episode's MPPI streams and sensor noise: 1000 x the test's
+/// --seed (default 1) + the pose id. Poses get independent noise (with one
+/// seed for all, the noise-driven last phase of MPPI made different poses
+/// converge at the same instant); tests share it per pose (common random
+/// numbers, which sharpen comparisons between tests).
+inline std::uint64_t episode_seed(std::uint64_t test_seed, int pose_id) {
+  return test_seed * 1000u + static_cast<std::uint64_t>(pose_id);
+}
 
 /// One episode's outcome as the campaign records it.
 struct EpisodeRecord {
