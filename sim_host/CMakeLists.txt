@@ -21,3 +21,7 @@ target_link_libraries(mppi_vs_campaign PRIVATE mppi_vs_sim mppi_vs_warnings)
 
 add_executable(mppi_vs_gen_poses src/gen_poses.cpp)
 target_link_libraries(mppi_vs_gen_poses PRIVATE mppi_vs_sim mppi_vs_warnings)
+
+# The figures (SVG, no plotting dependency).
+add_executable(mppi_vs_plot src/plot_main.cpp src/svg_plot.cpp)
+target_link_libraries(mppi_vs_plot PRIVATE mppi_vs_sim mppi_vs_warnings)

@@ -63,6 +63,11 @@ MPPI (defaults: the paper's Table I):
   --weighting whole|cost-to-go
                       weights from whole-trajectory costs (default) or from the
                       cost-to-go of each step
+  --smoothing savgol|none
+                      smooth the control sequence after each update with a
+                      9-point quadratic Savitzky-Golay filter (default, as the
+                      GPU MPPI the paper builds on does; the paper does not
+                      say), or not
   --keep-nominal      keep one noise-free sample
   --threads N         worker threads for the samples, 1..4 (default 1); the
                       result is bit-identical for any N
@@ -261,6 +266,10 @@ void add_mppi_handlers(std::map<std::string, Handler>& h) {
     return choose<mppi::Weighting>(
         a, {{"whole", mppi::Weighting::kWholeTrajectory}, {"cost-to-go", mppi::Weighting::kCostToGo}},
         o.spec.mppi.weighting, "--weighting expects whole or cost-to-go");
+  };
+  h["--smoothing"] = [](Args& a, CliOptions& o) {
+    return choose<mppi::Smoothing>(a, {{"none", mppi::Smoothing::kNone}, {"savgol", mppi::Smoothing::kSavitzkyGolay9}},
+                                   o.spec.mppi.smoothing, "--smoothing expects none or savgol");
   };
   h["--keep-nominal"] = [](Args&, CliOptions& o) {
     o.spec.mppi.keep_nominal_sample = true;

@@ -31,6 +31,7 @@ mppi::MppiParams mppi_params(const TaskSpec& spec) {
   p.dt = static_cast<float>(spec.dt);
   p.weighting = m.weighting;
   p.keep_nominal_sample = m.keep_nominal_sample;
+  p.smoothing = m.smoothing;
   p.seed = m.seed;
   return p;
 }

@@ -23,7 +23,8 @@ struct ReferenceMppi {
   mppi::MppiParams params;
   Dynamics dynamics;
   Cost state_cost;
-  Eigen::MatrixXd U;  // T x 6
+  Eigen::MatrixXd U;                                      // T x 6
+  Eigen::MatrixXd applied = Eigen::MatrixXd::Zero(4, 6);  // the last 4 commands, oldest first
   std::uint64_t step = 0;
 
   ReferenceMppi(int k, int t, const mppi::MppiParams& p, Dynamics f, Cost q)
@@ -77,11 +78,31 @@ struct ReferenceMppi {
     for (int t = 0; t < T; ++t)
       for (int j = 0; j < 6; ++j)
         U(t, j) = std::clamp(U(t, j), static_cast<double>(params.u_min(j)), static_cast<double>(params.u_max(j)));
+    if (params.smoothing == mppi::Smoothing::kSavitzkyGolay9) smooth_by_least_squares();
     const Eigen::VectorXd u0 = U.row(0).transpose();
+    applied.topRows(3) = applied.bottomRows(3).eval();
+    applied.row(3) = u0.transpose();
     U.topRows(T - 1) = U.bottomRows(T - 1).eval();
     U.row(T - 1).setZero();
     ++step;
     return u0;
+  }
+
+  // Each u_t becomes the value at s = 0 of the quadratic a + b s + c s^2
+  // fitted by least squares to the 9 entries s = -4..4 around it (the applied
+  // commands before t = 0, the last entry repeated after T - 1): the
+  // definition of the Savitzky-Golay filter, solved directly.
+  void smooth_by_least_squares() {
+    Eigen::MatrixXd padded(T + 8, 6);
+    padded << applied, U, U.row(T - 1).replicate(4, 1);
+    Eigen::MatrixXd A(9, 3);
+    for (int i = 0; i < 9; ++i) A.row(i) << 1.0, i - 4.0, (i - 4.0) * (i - 4.0);
+    const Eigen::MatrixXd normal = A.transpose() * A;
+    for (int t = 0; t < T; ++t)
+      for (int j = 0; j < 6; ++j) {
+        const Eigen::Vector3d coef = normal.ldlt().solve(A.transpose() * padded.block(t, j, 9, 1));
+        U(t, j) = std::clamp(coef(0), static_cast<double>(params.u_min(j)), static_cast<double>(params.u_max(j)));
+      }
   }
 };
 

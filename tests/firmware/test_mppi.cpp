@@ -189,6 +189,18 @@ TEST(MppiReference, IbvsAgreesWithReferenceWithSoftWeights) {
   EXPECT_LT(max_relative_gap(p, InteractionCase::kCurrent), 2e-4);
   p.cost_sigma2 << 0.5f, 0.4f, 0.3f, 0.2f, 0.1f, 0.05f;  // R from its own Sigma
   EXPECT_LT(max_relative_gap(p, InteractionCase::kCurrent), 2e-4);
+  p.smoothing = Smoothing::kNone;  // the default smooths; the raw update too
+  EXPECT_LT(max_relative_gap(p, InteractionCase::kCurrent), 2e-4);
+}
+
+TEST(MppiReference, SmoothingIsTheQuadraticLeastSquaresFit) {
+  // The reference fits each 9-point window by least squares; the core uses
+  // the Savitzky-Golay coefficients. Three steps, so the applied history
+  // enters the fit; soft weights so the sequence is not flat.
+  MppiParams p;
+  p.lambda = 1e6f;
+  ASSERT_EQ(p.smoothing, Smoothing::kSavitzkyGolay9);
+  EXPECT_LT(max_relative_gap(p, InteractionCase::kCurrent), 2e-4);
 }
 
 namespace {

@@ -32,8 +32,8 @@ using test::run_task;
 }  // namespace
 
 TEST(MppiPaper, IbvsCase0ConvergesOnTask113) {
-  const auto r = run_task(
-      paper_mppi(Scheme::kMppiIbvs, pose_from_paper(0.44, -0.23, -1.35, 10.95, -20.48, -50.15), 60.0));
+  const auto r =
+      run_task(paper_mppi(Scheme::kMppiIbvs, pose_from_paper(0.44, -0.23, -1.35, 10.95, -20.48, -50.15), 60.0));
   EXPECT_TRUE(r.success) << r.failure << " " << r.final_translation_error_m;
   ASSERT_TRUE(r.convergence_time_s.has_value());
   EXPECT_LT(*r.convergence_time_s, 50.0);  // measured 34.6 s; the paper: 19.8 s

@@ -31,21 +31,25 @@ using test::run_task;
 }  // namespace
 
 TEST(MppiTasks, ControlBoundsHoldOnEveryStep) {
-  TaskSpec t = mppi_task(Scheme::kMppiIbvs, kTask45, 128, 64, 10.0);
-  t.mppi.v_max = 0.5;
-  t.mppi.w_max = 0.3;
-  std::vector<TrajectorySample> traj;
-  run_task(t, &traj);
-  ASSERT_EQ(traj.size(), 500u);
-  bool at_bound = false;
-  for (const auto& s : traj)
-    for (int j = 0; j < 6; ++j) {
-      const float bound = j < 3 ? 0.5f : 0.3f;  // the controller's bounds are floats
-      const float v = static_cast<float>(s.v_c(j));
-      ASSERT_LE(std::abs(v), bound) << "t=" << s.t << " component " << j;
-      at_bound = at_bound || std::abs(v) == bound;
-    }
-  EXPECT_TRUE(at_bound);
+  for (const auto smoothing : {mppi::Smoothing::kNone, mppi::Smoothing::kSavitzkyGolay9}) {
+    TaskSpec t = mppi_task(Scheme::kMppiIbvs, kTask45, 128, 64, 10.0);
+    t.mppi.v_max = 0.5;
+    t.mppi.w_max = 0.3;
+    t.mppi.smoothing = smoothing;
+    t.mppi.sigma_u = Vec6<double>::Constant(0.5);  // wide exploration: the sequence runs into the bounds
+    std::vector<TrajectorySample> traj;
+    run_task(t, &traj);
+    ASSERT_EQ(traj.size(), 500u);
+    float closest = 0.0f;  // largest |v_i| / bound_i: the bounds are pressed, not idle
+    for (const auto& s : traj)
+      for (int j = 0; j < 6; ++j) {
+        const float bound = j < 3 ? 0.5f : 0.3f;  // the controller's bounds are floats
+        const float v = static_cast<float>(s.v_c(j));
+        ASSERT_LE(std::abs(v), bound) << "t=" << s.t << " component " << j;
+        closest = std::max(closest, std::abs(v) / bound);
+      }
+    EXPECT_GE(closest, smoothing == mppi::Smoothing::kNone ? 1.0f : 0.95f);
+  }
 }
 
 TEST(MppiTasks, UnconstrainedPbvsLosesAPointWhereEq17KeepsThem) {

@@ -38,6 +38,7 @@ struct MppiSpec {
   mppi::PbvsVisibility visibility = mppi::PbvsVisibility::kNone;
   mppi::Weighting weighting = mppi::Weighting::kWholeTrajectory;
   bool keep_nominal_sample = false;
+  mppi::Smoothing smoothing = mppi::Smoothing::kSavitzkyGolay9;  ///< default: smoothed (smoothing.hpp)
   std::uint64_t seed = 1;
   int threads = 1;
 };

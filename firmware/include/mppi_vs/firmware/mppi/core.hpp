@@ -65,6 +65,7 @@ class MppiCore {
   void reset() {
     for (int t = 0; t < T; ++t)
       for (int j = 0; j < 6; ++j) u_[t][j] = 0.0f;
+    smoother_.reset();
     step_ = 0;
   }
 
@@ -86,6 +87,12 @@ class MppiCore {
     }
     executor.run(kBlocks, [&](int b, int w) { accumulate_block(x0, b, w); });
     apply_update();
+    if (params_.smoothing == Smoothing::kSavitzkyGolay9) {
+      smoother_.smooth(u_);  // the bounds still hold: clamp again
+      for (int t = 0; t < T; ++t)
+        for (int j = 0; j < 6; ++j) u_[t][j] = clamp(u_[t][j], params_.u_min(j), params_.u_max(j));
+      smoother_.push(u_[0]);
+    }
     for (int j = 0; j < 6; ++j) u0(j) = u_[0][j];
     shift();
     ++step_;
@@ -288,6 +295,7 @@ class MppiCore {
   float sigma_[6] = {};
   float r_[6] = {};
   float u_[T][6] = {};
+  SavitzkyGolay9 smoother_;
   float cost_[K] = {};
   float min_[T] = {};
   float ctg_min_[W][T] = {};

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "mppi_vs/firmware/mppi/smoothing.hpp"
 #include "mppi_vs/firmware/status.hpp"
 #include "mppi_vs/model/math.hpp"
 #include "mppi_vs/model/types.hpp"
@@ -30,7 +31,8 @@ struct MppiParams {
   Vec6<float> u_max = Vec6<float>::Constant(std::numeric_limits<float>::infinity());
   float dt = 0.02f;  ///< control period and rollout step [s]
   Weighting weighting = Weighting::kWholeTrajectory;
-  bool keep_nominal_sample = false;  ///< sample 0 uses du = 0
+  bool keep_nominal_sample = false;                  ///< sample 0 uses du = 0
+  Smoothing smoothing = Smoothing::kSavitzkyGolay9;  ///< of the sequence after each update (smoothing.hpp)
   std::uint64_t seed = 1;
 
   /// Symmetric bounds |v_i| <= v_max, |w_i| <= w_max.

@@ -28,12 +28,12 @@ template <PbvsVisibility kVis>
 struct PbvsModel {
   static constexpr int kStateDim = kVis == PbvsVisibility::kEq18 ? 6 + 3 * kNumPoints : 6;
 
-  float q_weight = 35.0f;  ///< Q = q_weight I6 (w1 of eq. 18)
-  float beta = 150.0f, alpha = 1e3f;  ///< eq. 17
+  float q_weight = 35.0f;                                  ///< Q = q_weight I6 (w1 of eq. 18)
+  float beta = 150.0f, alpha = 1e3f;                       ///< eq. 17
   float x_max = 320.0f / 840.0f, y_max = 240.0f / 840.0f;  ///< normalized image half-size
-  float w2 = 150.0f;  ///< eq. 18
-  float p_star[3 * kNumPoints] = {};  ///< points in the desired camera frame [m]
-  Pose<float> cdMo;                   ///< desired object pose in the camera frame
+  float w2 = 150.0f;                                       ///< eq. 18
+  float p_star[3 * kNumPoints] = {};                       ///< points in the desired camera frame [m]
+  Pose<float> cdMo;                                        ///< desired object pose in the camera frame
 
   void set_target(const VisualTarget<float>& target, const CameraIntrinsics<float>& cam_hat) {
     for (int i = 0; i < kNumPoints; ++i)
