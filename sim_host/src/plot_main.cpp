@@ -89,7 +89,7 @@ bool camera_plot(const Table& t, const std::string& out) {
     return (x * std::sin(az) + y * std::cos(az)) * std::sin(el) - z * std::cos(el);
   };
   const auto X = t.col("tx"), Y = t.col("ty"), Z = t.col("tz");
-  SvgChart c("Camera trajectory in the object frame (axonometric)", "", "");
+  SvgChart c("Camera trajectory in the object frame (axonometric)", "projected [m]", "projected [m]");
   Series path{"camera", kColors[0], {}, false};
   for (size_t i = 0; i < X.size(); ++i) path.points.emplace_back(px(X[i], Y[i]), py(X[i], Y[i], Z[i]));
   c.add(path);

@@ -72,8 +72,8 @@ void SvgChart::data_range(double& x0, double& x1, double& y0, double& y1) const 
   for (const Rect& r : rects_) take(r.x0, r.y0), take(r.x1, r.y1);
   if (!(x1 > x0)) x0 -= 0.5, x1 += 0.5;
   if (!(y1 > y0)) y0 -= 0.5, y1 += 0.5;
-  const double my = 0.05 * (y1 - y0);
-  y0 -= my, y1 += my;
+  const double mx = bars_.empty() ? 0.03 * (x1 - x0) : 0.0, my = 0.05 * (y1 - y0);
+  x0 -= mx, x1 += mx, y0 -= my, y1 += my;
 }
 
 std::string SvgChart::svg(int width, int height) const {
