@@ -17,7 +17,9 @@ struct MppiHostController final : HostController {
   platform::ThreadPool pool;
   explicit MppiHostController(int threads) : pool(threads) {}
   Status reset(const FeatureFrame<float>& f) override { return law.reset(f); }
-  Status step(const FeatureFrame<float>& f, Vec6<float>& v) override { return law.step(f, v, pool); }
+  Status step(const FeatureFrame<float>& f, Vec6<float>& v, const Deadline& d) override {
+    return law.step(f, v, pool, d);
+  }
   void observe_applied_twist(const Vec6<float>& v) override { law.observe_applied_twist(v); }
   double effective_samples() const override { return law.core().stats().effective_samples; }
 };

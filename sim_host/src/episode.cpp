@@ -161,7 +161,9 @@ std::optional<EpisodeResult> run_episode(const TaskSpec& spec, std::vector<Traje
       r.converged = true;
       r.convergence_time_s = k * spec.dt;
     }
-    w.sensor.post(w.camera.measure(view, static_cast<std::uint32_t>(k)));
+    FeatureFrame<float> frame = w.camera.measure(view, static_cast<std::uint32_t>(k));
+    frame.stamp_ns = w.clock.now_ns();  // captured now, on the loop's clock
+    w.sensor.post(frame);
     const LoopTick<float> tick = loop.tick();
     const Vec6<double> v_c = tick.command.cast<double>();
     const RobotStepReport rep = w.robot.step(v_c, spec.dt);

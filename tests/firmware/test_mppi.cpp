@@ -273,24 +273,26 @@ TEST(MppiCore, ControlBoundsHoldOnEveryComponent) {
   EXPECT_TRUE(reached);  // the bounds were active, not just far away
 }
 
-TEST(MppiCore, InvalidParametersAreRejected) {
-  auto rejected = [](void (*spoil)(MppiParams&)) {
+TEST(MppiCore, InvalidParametersAreRejectedEachWithItsStatus) {
+  auto status = [](void (*spoil)(MppiParams&)) {
     MppiParams p;
     spoil(p);
     MppiCore<IbvsModel, kK, kT> core;
-    return core.configure(p, ibvs_model(InteractionCase::kCurrent)) == Status::kInvalidParameter;
+    return core.configure(p, ibvs_model(InteractionCase::kCurrent));
   };
-  EXPECT_TRUE(rejected([](MppiParams& p) { p.lambda = 0.0f; }));
-  EXPECT_TRUE(rejected([](MppiParams& p) { p.lambda = std::numeric_limits<float>::quiet_NaN(); }));
-  EXPECT_TRUE(rejected([](MppiParams& p) { p.sigma2(2) = -0.01f; }));
-  EXPECT_TRUE(rejected([](MppiParams& p) { p.nu = 0.5f; }));
-  EXPECT_TRUE(rejected([](MppiParams& p) { p.dt = 0.0f; }));
-  EXPECT_TRUE(rejected([](MppiParams& p) {
-    p.u_min(0) = 0.1f;  // v_min > 0: zero velocity outside the bounds
-    p.u_max(0) = 0.2f;
-  }));
-  EXPECT_TRUE(rejected([](MppiParams& p) { p.u_max(4) = -1.0f; }));
-  EXPECT_TRUE(rejected([](MppiParams& p) { p.cost_sigma2(1) = -1.0f; }));
+  EXPECT_EQ(status([](MppiParams& p) { p.lambda = 0.0f; }), Status::kInvalidTemperature);
+  EXPECT_EQ(status([](MppiParams& p) { p.lambda = std::numeric_limits<float>::quiet_NaN(); }),
+            Status::kInvalidTemperature);
+  EXPECT_EQ(status([](MppiParams& p) { p.sigma2(2) = -0.01f; }), Status::kInvalidVariance);
+  EXPECT_EQ(status([](MppiParams& p) { p.cost_sigma2(1) = -1.0f; }), Status::kInvalidVariance);
+  EXPECT_EQ(status([](MppiParams& p) { p.nu = 0.5f; }), Status::kInvalidParameter);
+  EXPECT_EQ(status([](MppiParams& p) { p.dt = 0.0f; }), Status::kInvalidParameter);
+  EXPECT_EQ(status([](MppiParams& p) {
+              p.u_min(0) = 0.1f;  // v_min > 0: zero velocity outside the bounds
+              p.u_max(0) = 0.2f;
+            }),
+            Status::kInvalidBounds);
+  EXPECT_EQ(status([](MppiParams& p) { p.u_max(4) = -1.0f; }), Status::kInvalidBounds);
 }
 
 TEST(MppiCore, BadStateOrUnconfiguredGivesZero) {

@@ -60,10 +60,13 @@ TEST(NoAllocation, ControlLoopTick) {
   const auto f = test::frame_at(pose_from_paper(0.44, -0.23, -1.35, 10.95, -20.48, -50.15));
   const std::size_t before = test::allocation_count();
   for (int k = 0; k < 20; ++k) {
-    sensor.post(f);
+    FeatureFrame<float> fk = f;
+    fk.sequence = static_cast<std::uint32_t>(k);  // a new frame each period
+    fk.stamp_ns = clock.t;
+    sensor.post(fk);
     ASSERT_EQ(loop.tick().status, Status::kOk);
   }
-  EXPECT_EQ(loop.tick().status, Status::kFeatureLost);  // no new frame: safe stop
+  EXPECT_EQ(loop.tick().status, Status::kNoFrame);  // no new frame: safe stop
   EXPECT_EQ(actuator.last().norm(), 0.0f);
   EXPECT_EQ(test::allocation_count() - before, 0u);
 }

@@ -4,6 +4,7 @@
 // status; on any status but kOk the twist is zero.
 #pragma once
 
+#include "mppi_vs/firmware/deadline.hpp"
 #include "mppi_vs/firmware/depth_estimator.hpp"
 #include "mppi_vs/firmware/feature_frame.hpp"
 #include "mppi_vs/firmware/saturation.hpp"
@@ -118,6 +119,8 @@ class ClassicalIbvs : public ClassicalLawBase<T> {
     if (this->initialized_) depth_.propagate(v_applied, last_uv_, this->params_.cam_hat, this->params_.dt);
   }
 
+  /// A few microseconds: the deadline is not polled.
+  Status step(const FeatureFrame<T>& frame, Vec6<T>& v_c, const Deadline&) { return step(frame, v_c); }
   Status step(const FeatureFrame<T>& frame, Vec6<T>& v_c) {
     const Status s = this->check(frame, v_c);
     if (s != Status::kOk) return s;
@@ -150,6 +153,8 @@ class ClassicalIbvs : public ClassicalLawBase<T> {
 template <class T>
 class Classical3dvs : public ClassicalLawBase<T> {
  public:
+  /// A few microseconds: the deadline is not polled.
+  Status step(const FeatureFrame<T>& frame, Vec6<T>& v_c, const Deadline&) { return step(frame, v_c); }
   Status step(const FeatureFrame<T>& frame, Vec6<T>& v_c) {
     const Status s = this->check(frame, v_c);
     if (s != Status::kOk) return s;
@@ -167,6 +172,8 @@ class Classical3dvs : public ClassicalLawBase<T> {
 template <class T>
 class ClassicalPbvs : public ClassicalLawBase<T> {
  public:
+  /// A few microseconds: the deadline is not polled.
+  Status step(const FeatureFrame<T>& frame, Vec6<T>& v_c, const Deadline&) { return step(frame, v_c); }
   Status step(const FeatureFrame<T>& frame, Vec6<T>& v_c) {
     const Status s = this->check(frame, v_c);
     if (s != Status::kOk) return s;

@@ -6,7 +6,9 @@
 
 #include <cstdint>
 
+#include "mppi_vs/firmware/deadline.hpp"
 #include "mppi_vs/firmware/feature_frame.hpp"
+#include "mppi_vs/firmware/frame_guard.hpp"
 
 namespace mppi_vs {
 
@@ -17,29 +19,50 @@ struct LoopTick {
   std::uint64_t compute_ns = 0;       ///< time spent in the controller [ns]
 };
 
+struct LoopConfig {
+  /// Compute budget of a control step from the start of tick(); 0: none [ns].
+  std::uint64_t budget_ns = 0;
+  /// Consecutive overruns served by the fallback before the loop commands
+  /// zero velocity instead (the fallback is an open-loop replay of the plan).
+  int max_fallback_periods = 5;
+  FrameGuardConfig guard;
+};
+
 template <class T, class Controller, class Clock, class Sensor, class Actuator>
 class ControlLoop {
  public:
-  ControlLoop(Controller& controller, Clock& clock, Sensor& sensor, Actuator& actuator)
-      : controller_(controller), clock_(clock), sensor_(sensor), actuator_(actuator) {}
+  ControlLoop(Controller& controller, Clock& clock, Sensor& sensor, Actuator& actuator, const LoopConfig& config = {})
+      : controller_(controller),
+        clock_(clock),
+        sensor_(sensor),
+        actuator_(actuator),
+        config_(config),
+        guard_(config.guard) {}
 
-  /// One period. On any failure the actuator receives zero velocity.
+  /// One period. The actuator receives zero velocity on any failure, and on
+  /// kDeadlineOverrun the controller's fallback (an MPPI controller: the plan
+  /// it made last period for this one) for at most max_fallback_periods in a
+  /// row. The controller recovers by itself when good frames return.
   LoopTick<T> tick() {
     LoopTick<T> out;
+    const std::uint64_t t0 = clock_.now_ns();
     if (started_) controller_.observe_applied_twist(actuator_.applied());
     FeatureFrame<T> frame;
     if (!sensor_.read(frame)) {
-      out.status = Status::kFeatureLost;
-    } else {
-      const std::uint64_t t0 = clock_.now_ns();
-      out.status = started_ ? controller_.step(frame, out.command) : controller_.reset(frame);
+      out.status = Status::kNoFrame;
+    } else if ((out.status = guard_.check(frame, t0)) == Status::kOk) {
+      const ClockDeadline<Clock> at{&clock_, t0 + config_.budget_ns};
+      const Deadline deadline = config_.budget_ns > 0 ? at.deadline() : Deadline::none();
+      out.status = started_ ? controller_.step(frame, out.command, deadline) : controller_.reset(frame);
       if (!started_ && out.status == Status::kOk) {
         started_ = true;
-        out.status = controller_.step(frame, out.command);
+        out.status = controller_.step(frame, out.command, deadline);
       }
       out.compute_ns = clock_.now_ns() - t0;
     }
-    if (out.status != Status::kOk) out.command.setZero();
+    overruns_ = out.status == Status::kDeadlineOverrun ? overruns_ + 1 : 0;
+    const bool fallback_ok = out.status == Status::kDeadlineOverrun && overruns_ <= config_.max_fallback_periods;
+    if (out.status != Status::kOk && !fallback_ok) out.command.setZero();
     actuator_.send(out.command);
     return out;
   }
@@ -49,7 +72,10 @@ class ControlLoop {
   Clock& clock_;
   Sensor& sensor_;
   Actuator& actuator_;
+  LoopConfig config_;
+  FrameGuard guard_;
   bool started_ = false;
+  int overruns_ = 0;
 };
 
 }  // namespace mppi_vs

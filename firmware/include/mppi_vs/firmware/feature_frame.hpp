@@ -15,6 +15,7 @@ namespace mppi_vs {
 template <class T>
 struct FeatureFrame {
   std::uint32_t sequence = 0;          ///< frame counter of the sensor
+  std::uint64_t stamp_ns = 0;          ///< capture time, on the control loop's clock [ns]
   std::uint32_t visible_mask = 0xFu;   ///< bit i set: point i is tracked
   std::array<Vec2<T>, kNumPoints> uv;  ///< pixel coordinates (u, v) [px]
   std::array<Vec3<T>, kNumPoints> cP;  ///< the points in the camera frame [m]

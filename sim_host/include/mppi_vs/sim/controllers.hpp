@@ -13,7 +13,7 @@ namespace mppi_vs::sim {
 struct HostController {
   virtual ~HostController() = default;
   virtual Status reset(const FeatureFrame<float>& f) = 0;
-  virtual Status step(const FeatureFrame<float>& f, Vec6<float>& v) = 0;
+  virtual Status step(const FeatureFrame<float>& f, Vec6<float>& v, const Deadline& deadline) = 0;
   virtual void observe_applied_twist(const Vec6<float>& v) = 0;
   /// MPPI only: effective sample size of the last step (0 otherwise).
   virtual double effective_samples() const { return 0.0; }

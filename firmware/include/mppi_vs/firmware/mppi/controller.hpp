@@ -18,9 +18,11 @@ class MppiController {
   Status configure(const MppiParams& params, const Model& model, const CameraIntrinsics<float>& cam_hat) {
     cam_hat_ = cam_hat;
     initialized_ = false;
-    if (!(cam_hat.fu > 0.0f) || !(cam_hat.fv > 0.0f)) return configured_ = false, Status::kInvalidParameter;
-    configured_ = core_.configure(params, model) == Status::kOk;
-    return configured_ ? Status::kOk : Status::kInvalidParameter;
+    configured_ = false;
+    if (!(cam_hat.fu > 0.0f) || !(cam_hat.fv > 0.0f)) return Status::kInvalidParameter;
+    const Status s = core_.configure(params, model);
+    configured_ = s == Status::kOk;
+    return s;
   }
 
   /// Starts servoing: zero control sequence, depths known at start from first.cP.
@@ -35,8 +37,11 @@ class MppiController {
     return Status::kOk;
   }
 
+  /// One period: v_c [m/s, rad/s, camera frame]; zero on any error, the
+  /// core's fallback on kDeadlineOverrun (core.hpp).
   template <class Executor>
-  Status step(const FeatureFrame<float>& frame, Vec6<float>& v_c, Executor& executor) {
+  Status step(const FeatureFrame<float>& frame, Vec6<float>& v_c, Executor& executor,
+              const Deadline& deadline = Deadline::none()) {
     v_c.setZero();
     if (!configured_) return Status::kInvalidParameter;
     if (!initialized_) return Status::kNotInitialized;
@@ -45,11 +50,11 @@ class MppiController {
     float x0[Model::kStateDim];
     core_.model().make_state(frame, depth_.Z, x0);
     last_uv_ = frame.uv;
-    return core_.solve(x0, v_c, executor);
+    return core_.solve(x0, v_c, executor, deadline);
   }
-  Status step(const FeatureFrame<float>& frame, Vec6<float>& v_c) {
+  Status step(const FeatureFrame<float>& frame, Vec6<float>& v_c, const Deadline& deadline = Deadline::none()) {
     SerialExecutor serial;
-    return step(frame, v_c, serial);
+    return step(frame, v_c, serial, deadline);
   }
 
   /// The twist the robot executed over the last period: propagates the depths.

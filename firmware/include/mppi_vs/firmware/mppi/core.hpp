@@ -21,6 +21,7 @@
 #include <cstring>
 #include <limits>
 
+#include "mppi_vs/firmware/deadline.hpp"
 #include "mppi_vs/firmware/mppi/executor.hpp"
 #include "mppi_vs/firmware/mppi/gaussian.hpp"
 #include "mppi_vs/firmware/mppi/params.hpp"
@@ -49,8 +50,9 @@ class MppiCore {
   using StateVector = float[kStateDim];
 
   Status configure(const MppiParams& params, const Model& model) {
-    configured_ = validate(params) == Status::kOk;
-    if (!configured_) return Status::kInvalidParameter;
+    const Status valid = validate(params);
+    configured_ = valid == Status::kOk;
+    if (!configured_) return valid;
     params_ = params;
     model_ = model;
     for (int j = 0; j < 6; ++j) {
@@ -71,31 +73,29 @@ class MppiCore {
 
   /// One MPPI iteration from the current state x0: updates the sequence by
   /// eq. 13, writes the first control g(u_0) [m/s, rad/s] to u0, then shifts
-  /// the sequence (warm start). On failure u0 is zero.
+  /// the sequence (warm start). On failure u0 is zero. If the deadline expires
+  /// (polled before each block of samples) the update is dropped and u0 is
+  /// the plan made last period for this one (the shifted sequence's first
+  /// entry, within the bounds), with kDeadlineOverrun.
   template <class Executor>
-  Status solve(const StateVector& x0, Vec6<float>& u0, Executor& executor) {
+  Status solve(const StateVector& x0, Vec6<float>& u0, Executor& executor,
+               const Deadline& deadline = Deadline::none()) {
     u0.setZero();
     if (!configured_) return Status::kInvalidParameter;
     if (executor.workers() > W || executor.workers() < 1) return Status::kTooManyWorkers;
     for (int i = 0; i < kStateDim; ++i)
       if (!dmath::is_finite(x0[i])) return Status::kNonFiniteInput;
     clear_accumulators();
-    executor.run(kBlocks, [&](int b, int w) { rollout_block(x0, b, w); });
+    if (!run_blocks(executor, deadline, [&](int b, int w) { rollout_block(x0, b, w); })) return overrun(u0);
     if (!compute_weights()) {
       ++step_;
       return Status::kNoValidSample;
     }
-    executor.run(kBlocks, [&](int b, int w) { accumulate_block(x0, b, w); });
+    if (!run_blocks(executor, deadline, [&](int b, int w) { accumulate_block(x0, b, w); })) return overrun(u0);
     apply_update();
-    if (params_.smoothing == Smoothing::kSavitzkyGolay9) {
-      smoother_.smooth(u_);  // the bounds still hold: clamp again
-      for (int t = 0; t < T; ++t)
-        for (int j = 0; j < 6; ++j) u_[t][j] = clamp(u_[t][j], params_.u_min(j), params_.u_max(j));
-      smoother_.push(u_[0]);
-    }
-    for (int j = 0; j < 6; ++j) u0(j) = u_[0][j];
-    shift();
-    ++step_;
+    if (params_.smoothing == Smoothing::kSavitzkyGolay9)
+      smoother_.smooth(u_, params_.u_min.data(), params_.u_max.data());
+    emit_and_shift(u0);
     return Status::kOk;
   }
   Status solve(const StateVector& x0, Vec6<float>& u0) {
@@ -122,6 +122,37 @@ class MppiCore {
     return static_cast<std::int64_t>(c * kFixedScale);
   }
   static float clamp(float x, float lo, float hi) { return x < lo ? lo : (x > hi ? hi : x); }
+
+  // Runs fn over the blocks unless the deadline expires first; false if any
+  // block was skipped (each worker flags its own, so no data race).
+  template <class Executor, class Fn>
+  bool run_blocks(Executor& executor, const Deadline& deadline, const Fn& fn) {
+    for (bool& f : skipped_) f = false;
+    executor.run(kBlocks, [&](int b, int w) {
+      if (skipped_[w] || deadline.expired()) {
+        skipped_[w] = true;
+        return;
+      }
+      fn(b, w);
+    });
+    for (bool f : skipped_)
+      if (f) return false;
+    return true;
+  }
+
+  // The fallback of an overrun: last period's plan for now, then the shift.
+  Status overrun(Vec6<float>& u0) {
+    emit_and_shift(u0);
+    return Status::kDeadlineOverrun;
+  }
+
+  // u_0 becomes the command (and the smoother's history); then the warm start.
+  void emit_and_shift(Vec6<float>& u0) {
+    for (int j = 0; j < 6; ++j) u0(j) = clamp(u_[0][j], params_.u_min(j), params_.u_max(j));
+    smoother_.push(u_[0]);
+    shift();
+    ++step_;
+  }
 
   void clear_accumulators() {
     for (int w = 0; w < W; ++w)
@@ -296,6 +327,7 @@ class MppiCore {
   float r_[6] = {};
   float u_[T][6] = {};
   SavitzkyGolay9 smoother_;
+  bool skipped_[W] = {};
   float cost_[K] = {};
   float min_[T] = {};
   float ctg_min_[W][T] = {};

@@ -66,15 +66,19 @@ inline float control_cost_variance(const MppiParams& p, int i) {
   return p.cost_sigma2(i) > 0.0f ? p.cost_sigma2(i) : p.sigma2(i);
 }
 
+/// Checks the parameters; each kind of error has its own status.
 inline Status validate(const MppiParams& p) {
-  if (!(p.lambda > 0.0f) || !dmath::is_finite(p.lambda)) return Status::kInvalidParameter;
+  if (!(p.lambda > 0.0f) || !dmath::is_finite(p.lambda)) return Status::kInvalidTemperature;
+  for (int i = 0; i < 6; ++i) {
+    if (!(p.sigma2(i) > 0.0f) || !(p.sigma2(i) <= 1e4f)) return Status::kInvalidVariance;  // sigma <= 100
+    if (!(p.cost_sigma2(i) >= 0.0f) || !(p.cost_sigma2(i) <= 1e4f)) return Status::kInvalidVariance;
+    if (!(p.u_min(i) <= 0.0f) || !(p.u_max(i) >= 0.0f)) return Status::kInvalidBounds;  // NaN fails too
+  }
   if (!(p.nu >= 1.0f) || !dmath::is_finite(p.nu)) return Status::kInvalidParameter;
   if (!(p.dt > 0.0f) || !dmath::is_finite(p.dt)) return Status::kInvalidParameter;
-  for (int i = 0; i < 6; ++i) {
-    if (!(p.sigma2(i) > 0.0f) || !(p.sigma2(i) <= 1e4f)) return Status::kInvalidParameter;  // sigma <= 100
-    if (!(p.u_min(i) <= 0.0f) || !(p.u_max(i) >= 0.0f)) return Status::kInvalidParameter;   // NaN fails too
-    if (!(p.cost_sigma2(i) >= 0.0f) || !(p.cost_sigma2(i) <= 1e4f)) return Status::kInvalidParameter;
-  }
+  if (p.smoothing != Smoothing::kNone && p.smoothing != Smoothing::kSavitzkyGolay9) return Status::kInvalidParameter;
+  if (p.weighting != Weighting::kWholeTrajectory && p.weighting != Weighting::kCostToGo)
+    return Status::kInvalidParameter;
   return Status::kOk;
 }
 

@@ -29,9 +29,10 @@ struct SavitzkyGolay9 {
       for (float& x : h) x = 0.0f;
   }
 
-  /// Smooths u[T][6] in place [m/s, rad/s].
+  /// Smooths u[T][6] in place [m/s, rad/s], then clamps each component j to
+  /// [lo[j], hi[j]] (the filter's negative taps can overshoot a bound).
   template <int T>
-  void smooth(float (&u)[T][6]) const {
+  void smooth(float (&u)[T][6], const float* lo, const float* hi) const {
     // Coefficients of the quadratic least-squares fit evaluated at the centre.
     constexpr float c[2 * kHalf + 1] = {-21.0f, 14.0f, 39.0f, 54.0f, 59.0f, 54.0f, 39.0f, 14.0f, -21.0f};
     constexpr float norm = 1.0f / 231.0f;
@@ -46,7 +47,8 @@ struct SavitzkyGolay9 {
       for (int j = 0; j < 6; ++j) {
         float s = 0.0f;
         for (int k = 0; k < 2 * kHalf + 1; ++k) s += c[k] * padded[t + k][j];
-        u[t][j] = s * norm;
+        s *= norm;
+        u[t][j] = s < lo[j] ? lo[j] : (s > hi[j] ? hi[j] : s);
       }
   }
 

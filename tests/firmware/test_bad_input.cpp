@@ -1,0 +1,207 @@
+// Bad input at the firmware boundary, through the control loop that ships:
+// every case gets its own status, a finite command within the bounds (zero),
+// and the loop recovers when good frames return. Then the deadline: with an
+// injected slow clock the step overruns, keeps the period and commands the
+// documented fallback.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "mppi_vs/firmware/classical.hpp"
+#include "mppi_vs/firmware/control_loop.hpp"
+#include "mppi_vs/firmware/mppi/controller.hpp"
+#include "mppi_vs/firmware/mppi/ibvs_model.hpp"
+#include "mppi_vs/platform/ports.hpp"
+#include "test_support.hpp"
+
+using namespace mppi_vs;
+using namespace mppi_vs::mppi;
+
+namespace {
+
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+constexpr float kInf = std::numeric_limits<float>::infinity();
+const Pose<double> kStart = pose_from_paper(0.44, -0.23, -1.35, 10.95, -20.48, -50.15);
+
+// A clock the test drives: each read advances it by step_ns.
+struct StepClock {
+  std::uint64_t t = 1'000'000'000;
+  std::uint64_t step_ns = 1000;
+  std::uint64_t reads = 0;
+  std::uint64_t now_ns() {
+    ++reads;
+    return t += step_ns;
+  }
+};
+
+using Controller = MppiController<IbvsModel, 32, 20>;
+using Loop = ControlLoop<float, Controller, StepClock, platform::MailboxFeatureSensor<float>,
+                         platform::LatchVelocityActuator<float>>;
+
+IbvsModel model() {
+  IbvsModel m;
+  m.cam_hat = CameraIntrinsics<float>::paper();
+  m.set_target(test::target_at(paper_desired_pose_1<double>()));
+  return m;
+}
+
+MppiParams bounded_params() {
+  MppiParams p;
+  p.set_bounds(0.5f, 0.3f);
+  return p;
+}
+
+// The rig: controller, ports and loop, and a sequence counter for frames.
+struct Rig {
+  Controller controller;
+  StepClock clock;
+  platform::MailboxFeatureSensor<float> sensor;
+  platform::LatchVelocityActuator<float> actuator;
+  Loop loop{controller, clock, sensor, actuator};
+  std::uint32_t sequence = 0;
+
+  FeatureFrame<float> good_frame() {
+    FeatureFrame<float> f = test::frame_at(kStart);
+    f.sequence = ++sequence;
+    f.stamp_ns = clock.t;
+    return f;
+  }
+  LoopTick<float> tick_with(const FeatureFrame<float>& f) {
+    sensor.post(f);
+    return loop.tick();
+  }
+};
+
+bool finite_within_bounds(const Vec6<float>& v) {
+  for (int j = 0; j < 6; ++j)
+    if (!std::isfinite(v(j)) || std::abs(v(j)) > (j < 3 ? 0.5f : 0.3f)) return false;
+  return true;
+}
+
+struct FrameCase {
+  const char* name;
+  void (*spoil)(FeatureFrame<float>& f, std::uint64_t now_ns, std::uint32_t last_sequence);
+  Status want;
+};
+
+const FrameCase kFrameCases[] = {
+    {"NaN u", [](auto& f, auto, auto) { f.uv[0](0) = kNaN; }, Status::kNonFiniteInput},
+    {"NaN v", [](auto& f, auto, auto) { f.uv[3](1) = kNaN; }, Status::kNonFiniteInput},
+    {"+inf u", [](auto& f, auto, auto) { f.uv[1](0) = kInf; }, Status::kNonFiniteInput},
+    {"-inf v", [](auto& f, auto, auto) { f.uv[2](1) = -kInf; }, Status::kNonFiniteInput},
+    {"NaN X", [](auto& f, auto, auto) { f.cP[1](0) = kNaN; }, Status::kNonFiniteInput},
+    {"inf Z", [](auto& f, auto, auto) { f.cP[2](2) = kInf; }, Status::kNonFiniteInput},
+    {"NaN Z", [](auto& f, auto, auto) { f.cP[0](2) = kNaN; }, Status::kNonFiniteInput},
+    {"NaN in cMo rotation", [](auto& f, auto, auto) { f.cMo.R(1, 2) = kNaN; }, Status::kNonFiniteInput},
+    {"inf in cMo translation", [](auto& f, auto, auto) { f.cMo.t(0) = kInf; }, Status::kNonFiniteInput},
+    {"zero depth", [](auto& f, auto, auto) { f.cP[3](2) = 0.0f; }, Status::kInvalidDepth},
+    {"negative depth", [](auto& f, auto, auto) { f.cP[1](2) = -0.7f; }, Status::kInvalidDepth},
+    {"point 1 lost", [](auto& f, auto, auto) { f.visible_mask = 0xEu; }, Status::kFeatureLost},
+    {"point 4 lost", [](auto& f, auto, auto) { f.visible_mask = 0x7u; }, Status::kFeatureLost},
+    {"all lost", [](auto& f, auto, auto) { f.visible_mask = 0u; }, Status::kFeatureLost},
+    {"far left", [](auto& f, auto, auto) { f.uv[0](0) = -5000.0f; }, Status::kPointOutOfImage},
+    {"far right", [](auto& f, auto, auto) { f.uv[1](0) = 1e6f; }, Status::kPointOutOfImage},
+    {"far below", [](auto& f, auto, auto) { f.uv[2](1) = 3000.0f; }, Status::kPointOutOfImage},
+    {"stale frame", [](auto& f, auto, std::uint32_t last) { f.sequence = last; }, Status::kStaleFrame},
+    {"frame 0.5 s old", [](auto& f, std::uint64_t now, auto) { f.stamp_ns = now - 500'000'000; }, Status::kFrameTooOld},
+    {"frame from the future", [](auto& f, std::uint64_t now, auto) { f.stamp_ns = now + 50'000'000; },
+     Status::kBadTimestamp},
+};
+
+}  // namespace
+
+TEST(BadInput, EveryFrameCaseHasItsStatusASafeCommandAndRecovery) {
+  Rig rig;
+  ASSERT_EQ(rig.controller.configure(bounded_params(), model(), CameraIntrinsics<float>::paper()), Status::kOk);
+  ASSERT_EQ(rig.tick_with(rig.good_frame()).status, Status::kOk);
+  for (const FrameCase& c : kFrameCases) {
+    for (int k = 0; k < 3; ++k) ASSERT_EQ(rig.tick_with(rig.good_frame()).status, Status::kOk) << c.name;
+    ASSERT_GT(rig.actuator.last().norm(), 0.0f);  // moving, so a zero command below means something
+    FeatureFrame<float> bad = rig.good_frame();
+    c.spoil(bad, rig.clock.t, rig.sequence - 1);
+    const LoopTick<float> tick = rig.tick_with(bad);
+    EXPECT_EQ(tick.status, c.want) << c.name;
+    EXPECT_EQ(rig.actuator.last().norm(), 0.0f) << c.name;
+    EXPECT_TRUE(finite_within_bounds(tick.command)) << c.name;
+    const LoopTick<float> back = rig.tick_with(rig.good_frame());  // good frames return
+    EXPECT_EQ(back.status, Status::kOk) << c.name;
+    EXPECT_TRUE(finite_within_bounds(back.command)) << c.name;
+    EXPECT_GT(back.command.norm(), 0.0f) << c.name;
+  }
+  // No frame at all this period.
+  EXPECT_EQ(rig.loop.tick().status, Status::kNoFrame);
+  EXPECT_EQ(rig.actuator.last().norm(), 0.0f);
+  EXPECT_EQ(rig.tick_with(rig.good_frame()).status, Status::kOk);
+}
+
+TEST(BadInput, EveryParameterCaseHasItsStatusAndAZeroCommand) {
+  struct ParamCase {
+    const char* name;
+    void (*spoil)(MppiParams&);
+    Status want;
+  };
+  const ParamCase cases[] = {
+      {"lambda 0", [](MppiParams& p) { p.lambda = 0.0f; }, Status::kInvalidTemperature},
+      {"lambda < 0", [](MppiParams& p) { p.lambda = -100.0f; }, Status::kInvalidTemperature},
+      {"lambda NaN", [](MppiParams& p) { p.lambda = kNaN; }, Status::kInvalidTemperature},
+      {"lambda inf", [](MppiParams& p) { p.lambda = kInf; }, Status::kInvalidTemperature},
+      {"variance 0", [](MppiParams& p) { p.sigma2(0) = 0.0f; }, Status::kInvalidVariance},
+      {"variance < 0", [](MppiParams& p) { p.sigma2(4) = -1e-4f; }, Status::kInvalidVariance},
+      {"variance NaN", [](MppiParams& p) { p.sigma2(2) = kNaN; }, Status::kInvalidVariance},
+      {"cost variance < 0", [](MppiParams& p) { p.cost_sigma2(3) = -0.02f; }, Status::kInvalidVariance},
+      {"v_min > v_max", [](MppiParams& p) { p.u_min(1) = 0.3f, p.u_max(1) = 0.2f; }, Status::kInvalidBounds},
+      {"w_max < 0", [](MppiParams& p) { p.u_max(5) = -0.1f; }, Status::kInvalidBounds},
+      {"bound NaN", [](MppiParams& p) { p.u_min(0) = kNaN; }, Status::kInvalidBounds},
+      {"dt 0", [](MppiParams& p) { p.dt = 0.0f; }, Status::kInvalidParameter},
+      {"nu < 1", [](MppiParams& p) { p.nu = 0.5f; }, Status::kInvalidParameter},
+  };
+  for (const ParamCase& c : cases) {
+    Rig rig;
+    MppiParams p = bounded_params();
+    c.spoil(p);
+    EXPECT_EQ(rig.controller.configure(p, model(), CameraIntrinsics<float>::paper()), c.want) << c.name;
+    const LoopTick<float> tick = rig.tick_with(rig.good_frame());
+    EXPECT_NE(tick.status, Status::kOk) << c.name;
+    EXPECT_EQ(tick.command.norm(), 0.0f) << c.name;
+    // Good parameters: the same rig starts servoing.
+    ASSERT_EQ(rig.controller.configure(bounded_params(), model(), CameraIntrinsics<float>::paper()), Status::kOk);
+    EXPECT_EQ(rig.tick_with(rig.good_frame()).status, Status::kOk) << c.name;
+  }
+}
+
+TEST(Deadline, SlowClockGivesTheShiftedPlanThenZeroAndKeepsThePeriod) {
+  Rig rig;
+  LoopConfig config;
+  config.budget_ns = 5'000'000;  // 5 ms of the 20 ms period
+  config.max_fallback_periods = 2;
+  Loop loop(rig.controller, rig.clock, rig.sensor, rig.actuator, config);
+  ASSERT_EQ(rig.controller.configure(bounded_params(), model(), CameraIntrinsics<float>::paper()), Status::kOk);
+  for (int k = 0; k < 5; ++k) {  // a fast clock: 1 us per read, well inside the budget
+    rig.sensor.post(rig.good_frame());
+    ASSERT_EQ(loop.tick().status, Status::kOk);
+  }
+  rig.clock.step_ns = 2'000'000;  // now every read costs 2 ms: the budget ends after two blocks
+  for (int k = 0; k < 3; ++k) {
+    Vec6<float> plan;  // what the controller planned last period for this one
+    for (int j = 0; j < 6; ++j) plan(j) = rig.controller.core().control(0, j);
+    const std::uint64_t reads_before = rig.clock.reads;
+    rig.sensor.post(rig.good_frame());
+    const LoopTick<float> tick = loop.tick();
+    EXPECT_EQ(tick.status, Status::kDeadlineOverrun);
+    // The period is kept: a handful of clock reads (at most one per block),
+    // so the step returned within a few ms of the budget, not after all 2 x 2 blocks.
+    EXPECT_LE(rig.clock.reads - reads_before, 8u);
+    EXPECT_LE(tick.compute_ns, config.budget_ns + 2 * rig.clock.step_ns);
+    if (k < config.max_fallback_periods) {
+      EXPECT_EQ(tick.command, plan) << k;  // the documented fallback
+      EXPECT_GT(tick.command.norm(), 0.0f);
+    } else {
+      EXPECT_EQ(tick.command.norm(), 0.0f);  // too many overruns in a row: stop
+    }
+    EXPECT_TRUE(finite_within_bounds(tick.command));
+  }
+  rig.clock.step_ns = 1000;  // fast again: normal steps resume
+  rig.sensor.post(rig.good_frame());
+  EXPECT_EQ(loop.tick().status, Status::kOk);
+}
