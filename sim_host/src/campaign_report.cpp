@@ -78,6 +78,10 @@ EpisodeRecord make_record(const EpisodeKey& key, const TaskSpec& spec, const Epi
   e.final_rotation_error_deg = r.final_rotation_error_deg;
   e.steps = r.steps;
   e.stopped_early = r.stopped_early;
+  e.commands_finite = r.commands_finite;
+  e.max_abs_v = r.max_abs_v;
+  e.max_abs_w = r.max_abs_w;
+  e.faulted_steps = r.faulted_steps;
   e.wall_s = wall_s;
   return e;
 }
@@ -91,6 +95,8 @@ std::string to_json_line(const EpisodeRecord& r) {
   s += ",\"final_translation_error_m\":" + num(r.final_translation_error_m);
   s += ",\"final_rotation_error_deg\":" + num(r.final_rotation_error_deg);
   s += ",\"steps\":" + std::to_string(r.steps) + ",\"stopped_early\":" + tf(r.stopped_early);
+  s += ",\"commands_finite\":" + std::string(tf(r.commands_finite)) + ",\"max_abs_v\":" + num(r.max_abs_v) +
+       ",\"max_abs_w\":" + num(r.max_abs_w) + ",\"faulted_steps\":" + std::to_string(r.faulted_steps);
   s += ",\"wall_s\":" + num(r.wall_s, "%.3f") + "}";
   return s;
 }
@@ -109,6 +115,11 @@ bool parse_json_line(const std::string& line, EpisodeRecord& r) {
   } else {
     return false;
   }
+  // Fields added with the fault runs (issue 7): optional, for older files.
+  if (field(line, "commands_finite") &&
+      !(get_bool(line, "commands_finite", r.commands_finite) && get_double(line, "max_abs_v", r.max_abs_v) &&
+        get_double(line, "max_abs_w", r.max_abs_w) && get_int(line, "faulted_steps", r.faulted_steps)))
+    return false;
   return get_int(line, "test", r.key.test) && get_int(line, "pose", r.key.pose) &&
          get_bool(line, "success", r.success) && get_bool(line, "r_lm", r.r_lm) && get_bool(line, "p_out", r.p_out) &&
          get_bool(line, "r_jl", r.r_jl) && get_int(line, "joint_limit_stop_steps", r.joint_limit_stop_steps) &&

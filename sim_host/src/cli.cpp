@@ -42,6 +42,16 @@ Task:
   --joint-limits legacy|visp37
                       Afma6 joint limits: before ViSP 3.7 (default) or 3.7's
 
+Faults of the feature path (none by default):
+  --drop-rate P       each period's frame is lost with probability P
+  --latency N         frames arrive N periods after capture
+  --noise-burst START DURATION PX
+                      uniform noise +-PX on every pixel during the window [s]
+  --occlude POINT START DURATION
+                      point 1..4 is not tracked during the window [s]
+  A frame that does not come, comes too late (older than 100 ms) or has a
+  lost point makes the controller command zero velocity that period.
+
 MPPI (defaults: the paper's Table I):
   --samples K --horizon T
                       samples and horizon steps, one of the compiled
@@ -84,7 +94,9 @@ the robot then stops; else success if the final pose meets the R_LM test
 MSE1 < 1e-5 m^2, MSE2 < 1e-4 rad^2; else r_jl if the robot stopped on a joint
 limit at some time; else r_lm), joint_limit_stop_steps (steps stopped on a
 limit, also when the controller got away), success,
-final_translation_error_m, final_rotation_error_deg, steps.
+final_translation_error_m, final_rotation_error_deg, steps, and over every
+command: commands_finite, max_abs_v, max_abs_w [m/s, rad/s], faulted_steps
+(periods whose status was not ok).
 
 Exit status: 0 on a completed run (whatever its outcome), 2 on bad arguments
 or an initial pose that cannot be reached or does not see all four points.
@@ -213,6 +225,33 @@ std::map<std::string, Handler> task_handlers() {
     long n = 0;
     if (!to_int(a.take(), n) || n < 0) return "--seed expects a non-negative integer";
     o.spec.seed = o.spec.mppi.seed = static_cast<std::uint64_t>(n);
+    return "";
+  };
+  h["--drop-rate"] = [](Args& a, CliOptions& o) -> std::string {
+    double p = -1.0;
+    if (!to_double(a.take(), p) || !(p >= 0.0 && p < 1.0)) return "--drop-rate expects a probability in [0, 1)";
+    o.spec.faults.drop_rate = p;
+    return "";
+  };
+  h["--latency"] = [](Args& a, CliOptions& o) -> std::string {
+    long n = 0;
+    if (!to_int(a.take(), n) || n < 0 || n > 50) return "--latency expects 0..50 periods";
+    o.spec.faults.latency_frames = static_cast<int>(n);
+    return "";
+  };
+  h["--noise-burst"] = [](Args& a, CliOptions& o) -> std::string {
+    double b[3];
+    if (!a.numbers(3, b) || b[0] < 0.0 || b[1] < 0.0 || b[2] < 0.0)
+      return "--noise-burst expects START DURATION [s] PX, all >= 0";
+    o.spec.faults.burst_start_s = b[0], o.spec.faults.burst_duration_s = b[1], o.spec.faults.burst_px = b[2];
+    return "";
+  };
+  h["--occlude"] = [](Args& a, CliOptions& o) -> std::string {
+    double b[3];
+    if (!a.numbers(3, b) || !(b[0] == 1 || b[0] == 2 || b[0] == 3 || b[0] == 4) || b[1] < 0.0 || b[2] < 0.0)
+      return "--occlude expects POINT (1..4) START DURATION [s]";
+    o.spec.faults.occluded_point = static_cast<int>(b[0]) - 1;
+    o.spec.faults.occlusion_start_s = b[1], o.spec.faults.occlusion_duration_s = b[2];
     return "";
   };
   h["--joint-limits"] = [](Args& a, CliOptions& o) {

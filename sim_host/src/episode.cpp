@@ -76,6 +76,13 @@ void score_final_pose(const Pose<double>& oMc, const Pose<double>& oMcd, Episode
   r.failure = r.p_out ? "p_out" : r.success ? "none" : r.r_jl ? "r_jl" : "r_lm";
 }
 
+void note_command(const Vec6<double>& v, Status s, EpisodeResult& r) {
+  r.commands_finite = r.commands_finite && v.allFinite();
+  r.max_abs_v = std::max(r.max_abs_v, v.head<3>().cwiseAbs().maxCoeff());
+  r.max_abs_w = std::max(r.max_abs_w, v.tail<3>().cwiseAbs().maxCoeff());
+  r.faulted_steps += s != Status::kOk;
+}
+
 // Early-stop bookkeeping (run_episode's comment): consecutive steps at the
 // goal and on a joint limit.
 struct Settling {
@@ -100,7 +107,19 @@ VisualTarget<float> to_float(const VisualTarget<double>& t) {
   return f;
 }
 
-using Loop = ControlLoop<float, HostController, platform::HostClock, platform::MailboxFeatureSensor<float>,
+// The loop's clock: simulated time at the start of each period plus the real
+// time spent since, so frame ages count periods and compute times are real.
+struct SimClock {
+  platform::HostClock real;
+  std::uint64_t period_start_ns = 0, real_at_start_ns = 0;
+  void start_period(std::uint64_t sim_ns) {
+    period_start_ns = sim_ns;
+    real_at_start_ns = real.now_ns();
+  }
+  std::uint64_t now_ns() const { return period_start_ns + (real.now_ns() - real_at_start_ns); }
+};
+
+using Loop = ControlLoop<float, HostController, SimClock, platform::MailboxFeatureSensor<float>,
                          platform::LatchVelocityActuator<float>>;
 
 // The world and the controller of one episode.
@@ -109,7 +128,7 @@ struct World {
   CameraSim camera;
   VisualTarget<double> target;
   std::unique_ptr<HostController> controller;
-  platform::HostClock clock;
+  SimClock clock;
   platform::MailboxFeatureSensor<float> sensor;
   platform::LatchVelocityActuator<float> actuator;
 
@@ -146,6 +165,8 @@ std::optional<EpisodeResult> run_episode(const TaskSpec& spec, std::vector<Traje
   EpisodeResult r;
   const int n_steps = static_cast<int>(std::lround(spec.duration_s / spec.dt));
   const double threshold = convergence_threshold(spec.scheme);
+  FaultInjector faults(spec.faults, spec.seed);
+  const auto period_ns = static_cast<std::uint64_t>(std::llround(spec.dt * 1e9));
   Settling settling;
   settling.hold = static_cast<int>(std::lround(spec.early_stop_hold_s / spec.dt));
   settling.deterministic_law = !is_mppi(spec.scheme) && !(spec.noise.pixel_px > 0.0 || spec.noise.point_m > 0.0);
@@ -162,10 +183,12 @@ std::optional<EpisodeResult> run_episode(const TaskSpec& spec, std::vector<Traje
       r.convergence_time_s = k * spec.dt;
     }
     FeatureFrame<float> frame = w.camera.measure(view, static_cast<std::uint32_t>(k));
-    frame.stamp_ns = w.clock.now_ns();  // captured now, on the loop's clock
-    w.sensor.post(frame);
+    frame.stamp_ns = static_cast<std::uint64_t>(k) * period_ns;  // captured now, on the loop's clock
+    if (const auto delivered = faults.pass(frame, k * spec.dt)) w.sensor.post(*delivered);
+    w.clock.start_period(static_cast<std::uint64_t>(k) * period_ns);
     const LoopTick<float> tick = loop.tick();
     const Vec6<double> v_c = tick.command.cast<double>();
+    note_command(v_c, tick.status, r);
     const RobotStepReport rep = w.robot.step(v_c, spec.dt);
     w.actuator.report_applied(w.robot.applied_camera_twist().cast<float>());
     r.joint_limit_stop_steps += rep.joint_limit_stop;

@@ -32,6 +32,9 @@ std::string summary_json(const TaskSpec& spec, const EpisodeResult& r) {
   s += ",\"final_rotation_error_deg\":" + num(r.final_rotation_error_deg);
   s += ",\"final_feature_error\":" + num(r.final_feature_error);
   s += ",\"steps\":" + std::to_string(r.steps);
+  s += ",\"commands_finite\":" + std::string(r.commands_finite ? "true" : "false");
+  s += ",\"max_abs_v\":" + num(r.max_abs_v) + ",\"max_abs_w\":" + num(r.max_abs_w);
+  s += ",\"faulted_steps\":" + std::to_string(r.faulted_steps);
   s += ",\"max_compute_ms\":" + num(r.max_compute_ms);
   s += ",\"duration_s\":" + num(spec.duration_s);
   s += "}";

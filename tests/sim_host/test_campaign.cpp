@@ -49,6 +49,9 @@ TEST(CampaignRecords, JsonLineRoundTrips) {
   r.final_rotation_error_deg = 1.5;
   r.steps = 4500;
   r.stopped_early = true;
+  r.commands_finite = false;
+  r.max_abs_v = 0.2;
+  r.faulted_steps = 7;
   r.wall_s = 12.25;
   EpisodeRecord back;
   ASSERT_TRUE(parse_json_line(to_json_line(r), back));
@@ -59,6 +62,9 @@ TEST(CampaignRecords, JsonLineRoundTrips) {
   EXPECT_DOUBLE_EQ(*back.convergence_time_s, 19.82);
   EXPECT_DOUBLE_EQ(back.final_translation_error_m, 0.0123);
   EXPECT_EQ(back.steps, 4500);
+  EXPECT_FALSE(back.commands_finite);
+  EXPECT_DOUBLE_EQ(back.max_abs_v, 0.2);
+  EXPECT_EQ(back.faulted_steps, 7);
   r.convergence_time_s.reset();
   ASSERT_TRUE(parse_json_line(to_json_line(r), back));
   EXPECT_FALSE(back.convergence_time_s);

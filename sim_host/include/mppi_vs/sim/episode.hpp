@@ -12,6 +12,7 @@
 #include "mppi_vs/firmware/mppi/params.hpp"
 #include "mppi_vs/firmware/mppi/pbvs_model.hpp"
 #include "mppi_vs/sim/camera_sim.hpp"
+#include "mppi_vs/sim/faults.hpp"
 #include "mppi_vs/sim/robot_sim.hpp"
 
 namespace mppi_vs::sim {
@@ -61,6 +62,7 @@ struct TaskSpec {
   CalibrationError calibration;
   std::uint64_t seed = 1;
   RobotSimParams robot;
+  Faults faults;  ///< of the feature path (none by default)
   /// Campaign early stop (see EarlyStop in run_episode): end the episode at a
   /// joint-limit stop, or once the pose has met the R_LM test for hold_s.
   bool early_stop = false;
@@ -101,6 +103,11 @@ struct EpisodeResult {
   double max_compute_ms = 0.0;  ///< slowest control step [ms]
   int steps = 0;
   bool stopped_early = false;  ///< ended by TaskSpec::early_stop before duration_s
+  /// Over every command sent: all components finite, and the largest |v_i|
+  /// and |w_i| [m/s, rad/s] (to check the bounds under faults).
+  bool commands_finite = true;
+  double max_abs_v = 0.0, max_abs_w = 0.0;
+  int faulted_steps = 0;  ///< steps whose status was not kOk
 };
 
 /// Convergence rule: |e| < 0.6 px on the 8 pixel errors (IBVS), |e| < 3 mm on
