@@ -8,6 +8,11 @@
 add_library(mppi_vs_warnings INTERFACE)
 target_compile_options(mppi_vs_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wdouble-promotion -Werror)
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  # Clang's -Wconversion also warns on int -> size_t indexing, which GCC's
+  # (the compiler of every shipped target) does not; the set stays GCC's.
+  target_compile_options(mppi_vs_warnings INTERFACE -Wno-sign-conversion)
+endif()
 
 add_library(mppi_vs_determinism INTERFACE)
 # No FMA contraction, no fast-math: + - * / sqrt are then exact IEEE operations

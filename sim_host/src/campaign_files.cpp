@@ -53,9 +53,7 @@ bool to_double(const std::string& s, double& out) {
 
 // Reads the data lines of a file: no blank lines, no '#' comments, and the
 // first remaining line (the header) skipped. Each with its 1-based line number.
-bool data_lines(const std::string& path, std::vector<std::pair<int, std::string>>& out, std::string& err) {
-  std::ifstream f(path);
-  if (!f) return err = "cannot read " + path, false;
+void data_lines(std::istream& f, std::vector<std::pair<int, std::string>>& out) {
   bool header = true;
   int n = 0;
   for (std::string line; std::getline(f, line);) {
@@ -68,7 +66,6 @@ bool data_lines(const std::string& path, std::vector<std::pair<int, std::string>
     }
     out.emplace_back(n, t);
   }
-  return true;
 }
 
 bool parse_test_row(const std::string& line, const std::string& extra, CampaignTest& t, std::string& why) {
@@ -95,10 +92,10 @@ bool parse_test_row(const std::string& line, const std::string& extra, CampaignT
 
 }  // namespace
 
-bool load_tests(const std::string& path, const std::string& extra_args, std::vector<CampaignTest>& tests,
-                std::string& err) {
+bool load_tests(std::istream& in, const std::string& path, const std::string& extra_args,
+                std::vector<CampaignTest>& tests, std::string& err) {
   std::vector<std::pair<int, std::string>> lines;
-  if (!data_lines(path, lines, err)) return false;
+  data_lines(in, lines);
   std::set<int> ids;
   for (const auto& [n, line] : lines) {
     CampaignTest t;
@@ -113,21 +110,35 @@ bool load_tests(const std::string& path, const std::string& extra_args, std::vec
   return true;
 }
 
-bool load_poses(const std::string& path, std::vector<CampaignPose>& poses, std::string& err) {
+bool load_tests(const std::string& path, const std::string& extra_args, std::vector<CampaignTest>& tests,
+                std::string& err) {
+  std::ifstream f(path);
+  if (!f) return err = "cannot read " + path, false;
+  return load_tests(f, path, extra_args, tests, err);
+}
+
+bool load_poses(std::istream& in, const std::string& path, std::vector<CampaignPose>& poses, std::string& err) {
   std::vector<std::pair<int, std::string>> lines;
-  if (!data_lines(path, lines, err)) return false;
+  data_lines(in, lines);
   for (const auto& [n, line] : lines) {
     const std::vector<std::string> f = split(line, ',');
     CampaignPose p;
     bool ok = f.size() == 7 && to_int(trim(f[0]), p.id) && p.id == static_cast<int>(poses.size()) + 1;
-    for (size_t i = 0; ok && i < 6; ++i) ok = to_double(trim(f[i + 1]), p.paper_numbers[i]);
-    if (!ok) return err = path + ":" + std::to_string(n) + ": expected id (1, 2, ... in order) and 6 numbers", false;
+    for (size_t i = 0; ok && i < 6; ++i)  // |t| <= 100 m, |theta-u| <= 360 deg
+      ok = to_double(trim(f[i + 1]), p.paper_numbers[i]) && std::abs(p.paper_numbers[i]) <= (i < 3 ? 100.0 : 360.0);
+    if (!ok) return err = path + ":" + std::to_string(n) + ": expected id (1, 2, ... in order) and 6 numbers (|t| <= 100 m, |theta-u| <= 360 deg)", false;
     const double* q = p.paper_numbers;
     p.oMc = pose_from_paper(q[0], q[1], q[2], q[3], q[4], q[5]);
     poses.push_back(p);
   }
   if (poses.empty()) return err = path + ": no poses", false;
   return true;
+}
+
+bool load_poses(const std::string& path, std::vector<CampaignPose>& poses, std::string& err) {
+  std::ifstream f(path);
+  if (!f) return err = "cannot read " + path, false;
+  return load_poses(f, path, poses, err);
 }
 
 std::optional<std::vector<int>> parse_id_set(const std::string& text, int max_id) {

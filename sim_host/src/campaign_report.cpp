@@ -49,7 +49,7 @@ bool get_double(const std::string& line, const char* key, double& out) {
   if (!v) return false;
   char* end = nullptr;
   out = std::strtod(v->c_str(), &end);
-  return !v->empty() && *end == '\0';
+  return !v->empty() && *end == '\0' && std::isfinite(out);
 }
 
 bool get_bool(const std::string& line, const char* key, bool& out) {

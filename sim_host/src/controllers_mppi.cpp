@@ -21,7 +21,7 @@ struct MppiHostController final : HostController {
     return law.step(f, v, pool, d);
   }
   void observe_applied_twist(const Vec6<float>& v) override { law.observe_applied_twist(v); }
-  double effective_samples() const override { return law.core().stats().effective_samples; }
+  double effective_samples() const override { return static_cast<double>(law.core().stats().effective_samples); }
 };
 
 mppi::MppiParams mppi_params(const TaskSpec& spec) {

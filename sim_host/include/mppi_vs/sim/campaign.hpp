@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <istream>
 #include <optional>
 #include <string>
 #include <vector>
@@ -40,6 +41,10 @@ struct CampaignPose {
 bool load_tests(const std::string& path, const std::string& extra_args, std::vector<CampaignTest>& tests,
                 std::string& err);
 bool load_poses(const std::string& path, std::vector<CampaignPose>& poses, std::string& err);
+/// The same from a stream; path only names it in messages.
+bool load_tests(std::istream& in, const std::string& path, const std::string& extra_args,
+                std::vector<CampaignTest>& tests, std::string& err);
+bool load_poses(std::istream& in, const std::string& path, std::vector<CampaignPose>& poses, std::string& err);
 
 /// Parses "all" or a list of ids and ranges ("1-5,8,26-28") of ids in 1..max.
 std::optional<std::vector<int>> parse_id_set(const std::string& text, int max_id);
