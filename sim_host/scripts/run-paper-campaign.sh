@@ -18,3 +18,6 @@ for t in "${tests[@]}"; do
   echo "$(date -u +%FT%TZ) test $t done: $(wc -l < "results/campaign/test$(printf %02d "$t").jsonl") episodes"
 done
 "$campaign" --merge --report results/paper-table.md results/campaign/test*.jsonl
+# The machine, and the discussion written by whoever ran it.
+{ echo; echo "Machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')."; } >> results/paper-table.md
+[ -f results/campaign/discussion.md ] && cat results/campaign/discussion.md >> results/paper-table.md || true

@@ -126,7 +126,10 @@ bool load_poses(std::istream& in, const std::string& path, std::vector<CampaignP
     bool ok = f.size() == 7 && to_int(trim(f[0]), p.id) && p.id == static_cast<int>(poses.size()) + 1;
     for (size_t i = 0; ok && i < 6; ++i)  // |t| <= 100 m, |theta-u| <= 360 deg
       ok = to_double(trim(f[i + 1]), p.paper_numbers[i]) && std::abs(p.paper_numbers[i]) <= (i < 3 ? 100.0 : 360.0);
-    if (!ok) return err = path + ":" + std::to_string(n) + ": expected id (1, 2, ... in order) and 6 numbers (|t| <= 100 m, |theta-u| <= 360 deg)", false;
+    if (!ok)
+      return err = path + ":" + std::to_string(n) +
+                   ": expected id (1, 2, ... in order) and 6 numbers (|t| <= 100 m, |theta-u| <= 360 deg)",
+             false;
     const double* q = p.paper_numbers;
     p.oMc = pose_from_paper(q[0], q[1], q[2], q[3], q[4], q[5]);
     poses.push_back(p);

@@ -36,6 +36,16 @@ std::optional<std::string> field(const std::string& line, const std::string& key
   return line.substr(b, e - b);
 }
 
+// A string value: it must be quoted (found by the fuzzer: "failure":x"none").
+std::optional<std::string> quoted_field(const std::string& line, const std::string& key) {
+  const std::string k = "\"" + key + "\":\"";
+  const auto at = line.find(k);
+  if (at == std::string::npos) return std::nullopt;
+  const auto b = at + k.size(), e = line.find('"', b);
+  if (e == std::string::npos) return std::nullopt;
+  return line.substr(b, e - b);
+}
+
 bool get_int(const std::string& line, const char* key, int& out) {
   const auto v = field(line, key);
   if (!v) return false;
@@ -102,9 +112,10 @@ std::string to_json_line(const EpisodeRecord& r) {
 }
 
 bool parse_json_line(const std::string& line, EpisodeRecord& r) {
-  const auto scheme = field(line, "scheme"), failure = field(line, "failure");
+  const auto scheme = quoted_field(line, "scheme"), failure = quoted_field(line, "failure");
   const auto conv = field(line, "convergence_time_s");
-  if (!scheme || !failure || !conv) return false;
+  if (!scheme || !failure || !conv || !parse_scheme(*scheme)) return false;
+  if (*failure != "none" && *failure != "r_lm" && *failure != "p_out" && *failure != "r_jl") return false;
   r.scheme = *scheme;
   r.failure = *failure;
   double t = 0.0;
