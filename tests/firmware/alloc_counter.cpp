@@ -4,6 +4,25 @@
 #include <cstdlib>
 #include <new>
 
+#if defined(__SANITIZE_ADDRESS__)
+// Under AddressSanitizer the allocator is ASan's: count through its hooks,
+// which see malloc, calloc, realloc and operator new alike.
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*, std::size_t),
+                                                         void (*free_hook)(const volatile void*));
+
+namespace {
+std::atomic<std::size_t> g_allocations{0};
+void on_malloc(const volatile void*, std::size_t) { ++g_allocations; }
+void on_free(const volatile void*) {}
+const int g_installed = __sanitizer_install_malloc_and_free_hooks(on_malloc, on_free);
+}  // namespace
+
+namespace mppi_vs::test {
+std::size_t allocation_count() { return g_installed ? g_allocations.load() : 0; }
+}  // namespace mppi_vs::test
+
+#else
+
 extern "C" {
 void* __libc_malloc(std::size_t);
 void* __libc_calloc(std::size_t, std::size_t);
@@ -42,3 +61,5 @@ void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+#endif  // __SANITIZE_ADDRESS__

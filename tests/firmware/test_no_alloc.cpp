@@ -85,6 +85,13 @@ TEST(NoAllocation, MppiControlStepsSerialAndThreaded) {
   ASSERT_EQ(c.reset(f), Status::kOk);
   platform::ThreadPool pool(2);  // created at start-up
   Vec6<float> v;
+#if defined(__SANITIZE_ADDRESS__)
+  // The sanitizer runtimes allocate lazily the first time a path runs (3
+  // allocations in the first serial and pooled steps, none after): warm up.
+  // Without sanitizers the count starts at the very first step.
+  ASSERT_EQ(c.step(f, v), Status::kOk);
+  ASSERT_EQ(c.step(f, v, pool), Status::kOk);
+#endif
   const std::size_t before = test::allocation_count();
   for (int k = 0; k < 20; ++k) {
     ASSERT_EQ(c.step(f, v), Status::kOk);
