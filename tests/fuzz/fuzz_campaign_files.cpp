@@ -9,16 +9,8 @@
 #include <sstream>
 #include <string>
 
+#include "fuzz_check.hpp"
 #include "mppi_vs/sim/campaign.hpp"
-
-// A failed check names itself on stderr, then traps (libFuzzer saves the input).
-#define FUZZ_CHECK(cond)                                                          \
-  do {                                                                            \
-    if (!(cond)) {                                                                \
-      std::fprintf(stderr, "fuzz check failed: %s (line %d)\n", #cond, __LINE__); \
-      __builtin_trap();                                                           \
-    }                                                                             \
-  } while (0)
 
 using namespace mppi_vs::sim;
 

@@ -10,20 +10,12 @@
 #include <cstdio>
 #include <cstring>
 
+#include "fuzz_check.hpp"
 #include "mppi_vs/firmware/classical.hpp"
 #include "mppi_vs/firmware/control_loop.hpp"
 #include "mppi_vs/firmware/mppi/controller.hpp"
 #include "mppi_vs/firmware/mppi/ibvs_model.hpp"
 #include "mppi_vs/platform/ports.hpp"
-
-// A failed check names itself on stderr, then traps (libFuzzer saves the input).
-#define FUZZ_CHECK(cond)                                                          \
-  do {                                                                            \
-    if (!(cond)) {                                                                \
-      std::fprintf(stderr, "fuzz check failed: %s (line %d)\n", #cond, __LINE__); \
-      __builtin_trap();                                                           \
-    }                                                                             \
-  } while (0)
 
 using namespace mppi_vs;
 
