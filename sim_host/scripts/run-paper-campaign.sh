@@ -6,7 +6,8 @@
 # after building the host-release preset):
 #   nice bash sim_host/scripts/run-paper-campaign.sh [JOBS] [TEST IDS...]
 set -euo pipefail
-campaign=build/host-release/sim_host/mppi_vs_campaign
+# MPPI_VS_CAMPAIGN: a copy of the binary, so that rebuilding during a long run is safe.
+campaign=${MPPI_VS_CAMPAIGN:-build/host-release/sim_host/mppi_vs_campaign}
 jobs=${1:-$(nproc)}
 shift || true
 # The cheap classical tests first, then the MPPI tests by what they say most about.
