@@ -34,6 +34,7 @@ mppi::MppiParams mppi_params(const TaskSpec& spec) {
   p.weighting = m.weighting;
   p.keep_nominal_sample = m.keep_nominal_sample;
   p.smoothing = m.smoothing;
+  p.antithetic = m.antithetic;
   p.seed = m.seed;
   return p;
 }

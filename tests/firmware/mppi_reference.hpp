@@ -55,6 +55,12 @@ struct ReferenceMppi {
           v(j) =
               std::clamp(U(t, j) + du(j), static_cast<double>(params.u_min(j)), static_cast<double>(params.u_max(j)));
         }
+        if (params.antithetic && k % 2 == 1) {  // the pair's partner, mirrored
+          du = -noise[static_cast<std::size_t>(k - 1)].row(t).transpose();
+          for (int j = 0; j < 6; ++j)
+            v(j) =
+                std::clamp(U(t, j) + du(j), static_cast<double>(params.u_min(j)), static_cast<double>(params.u_max(j)));
+        }
         noise[static_cast<std::size_t>(k)].row(t) = du.transpose();
         x = dynamics(x, v, dt);
         const Eigen::VectorXd u = U.row(t).transpose();

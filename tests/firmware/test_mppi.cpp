@@ -193,6 +193,18 @@ TEST(MppiReference, IbvsAgreesWithReferenceWithSoftWeights) {
   EXPECT_LT(max_relative_gap(p, InteractionCase::kCurrent), 2e-4);
 }
 
+TEST(MppiReference, AntitheticPairsAgreeWithReference) {
+  MppiParams p;
+  p.antithetic = !MppiParams{}.antithetic;  // whichever the default is not
+  EXPECT_LT(max_relative_gap(p, InteractionCase::kCurrent), 2e-3);
+  // Softer weights, though not so soft that the pairs cancel to nothing
+  // (the gap is relative to the update); bounds and the nominal pair.
+  p.lambda = 1e4f;
+  p.keep_nominal_sample = true;
+  p.set_bounds(0.5f, 0.3f);
+  EXPECT_LT(max_relative_gap(p, InteractionCase::kCurrent), 2e-4);
+}
+
 TEST(MppiReference, SmoothingIsTheQuadraticLeastSquaresFit) {
   // The reference fits each 9-point window by least squares; the core uses
   // the Savitzky-Golay coefficients. Three steps, so the applied history

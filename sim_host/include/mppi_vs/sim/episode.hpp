@@ -39,6 +39,7 @@ struct MppiSpec {
   mppi::PbvsVisibility visibility = mppi::PbvsVisibility::kNone;
   mppi::Weighting weighting = mppi::Weighting::kWholeTrajectory;
   bool keep_nominal_sample = false;
+  bool antithetic = false;
   mppi::Smoothing smoothing = mppi::Smoothing::kSavitzkyGolay9;  ///< default: smoothed (smoothing.hpp)
   std::uint64_t seed = 1;
   int threads = 1;

@@ -7,9 +7,9 @@
 // from its own random streams and keeps only the K costs; pass 2
 // regenerates the same noise and accumulates the weighted perturbations:
 // each block sums its lanes in float, in lane order, then adds that sum to
-// one O(T) accumulator per worker in 64-bit fixed point. Integer addition is
-// exact, so the result is the same for any number of workers and any order
-// of blocks.
+// one O(T) accumulator per worker in 64-bit fixed point (weights.hpp).
+// Integer addition is exact, so the result is the same for any number of
+// workers and any order of blocks.
 //
 // Model requirements (all per block of L lanes, one lane per sample):
 //   static constexpr int kStateDim;
@@ -39,7 +39,8 @@ struct SolveStats {
 template <class Model, int K, int T, int W = 1, int kLanes = 16>
 class MppiCore {
   static_assert(K >= 1 && T >= 1 && W >= 1, "MppiCore: K, T and W must be positive");
-  static_assert(kLanes >= 1 && kLanes <= 64, "MppiCore: lanes out of range");
+  static_assert(K <= 4096, "MppiCore: the fixed-point sums are sized for K <= 4096 (weights.hpp)");
+  static_assert(kLanes >= 2 && kLanes <= 64 && kLanes % 2 == 0, "MppiCore: lanes out of range or odd");
 
  public:
   static constexpr int kStateDim = Model::kStateDim;
@@ -111,16 +112,6 @@ class MppiCore {
   std::uint64_t step_count() const { return step_; }
 
  private:
-  static constexpr float kFixedScale = 0x1.0p40f;  // fixed point: 2^-40 resolution
-
-  // Saturates at +-2^22 (2^62 in fixed point), so that K / kLanes block sums
-  // can never overflow; NaN maps to 0.
-  static std::int64_t to_fixed(float x) {
-    constexpr float kLimit = 0x1.0p22f;
-    if (!(x == x)) return 0;
-    const float c = x > kLimit ? kLimit : (x < -kLimit ? -kLimit : x);
-    return static_cast<std::int64_t>(c * kFixedScale);
-  }
   static float clamp(float x, float lo, float hi) { return x < lo ? lo : (x > hi ? hi : x); }
 
   // Runs fn over the blocks unless the deadline expires first; false if any
@@ -175,6 +166,9 @@ class MppiCore {
       for (int l = 0; l < kLanes; ++l) du[j][l] = sigma_[j] * z[j][l];
     if (b == 0 && params_.keep_nominal_sample)
       for (int j = 0; j < 6; ++j) du[j][0] = 0.0f;
+    if (params_.antithetic)  // kLanes is even: pairs never straddle blocks
+      for (int j = 0; j < 6; ++j)
+        for (int l = 1; l < kLanes; l += 2) du[j][l] = -du[j][l - 1];
   }
 
   // Rolls the block out. total[l] receives S_k = dt * sum_t running cost; if
@@ -211,28 +205,16 @@ class MppiCore {
     }
   }
 
-  // The cost-to-go S_{t,k} from each step, in place (suffix sums).
-  static void cost_to_go(float (&c)[T][kLanes]) {
-    alignas(64) float acc[kLanes] = {};
-    for (int t = T - 1; t >= 0; --t)
-      for (int l = 0; l < kLanes; ++l) {
-        acc[l] += c[t][l];
-        c[t][l] = acc[l];
-      }
-  }
-
-  static float sanitize(float s) { return dmath::is_finite(s) ? s : std::numeric_limits<float>::infinity(); }
-
   void rollout_block(const StateVector& x0, int b, int w) {
     const bool ctg = params_.weighting == Weighting::kCostToGo;
     alignas(64) float total[kLanes];
     simulate_block(x0, b, ctg ? scratch_[w] : nullptr, total);
-    for (int l = 0; l < kLanes && b * kLanes + l < K; ++l) cost_[b * kLanes + l] = sanitize(total[l]);
+    for (int l = 0; l < kLanes && b * kLanes + l < K; ++l) cost_[b * kLanes + l] = finite_or_inf(total[l]);
     if (!ctg) return;
-    cost_to_go(scratch_[w]);
+    cost_to_go<T, kLanes>(scratch_[w]);
     for (int t = 0; t < T; ++t)
       for (int l = 0; l < kLanes && b * kLanes + l < K; ++l) {
-        const float s = sanitize(scratch_[w][t][l]);
+        const float s = finite_or_inf(scratch_[w][t][l]);
         if (s < ctg_min_[w][t]) ctg_min_[w][t] = s;
       }
   }
@@ -269,7 +251,7 @@ class MppiCore {
     if (params_.weighting == Weighting::kCostToGo) {
       alignas(64) float total[kLanes];
       simulate_block(x0, b, c, total);  // the same rollout again: the same bits
-      cost_to_go(c);
+      cost_to_go<T, kLanes>(c);
     }
     GaussianLanes<kLanes> g;
     g.seed(params_.seed, step_, static_cast<std::uint64_t>(b) * kLanes);
@@ -284,7 +266,7 @@ class MppiCore {
         for (int l = 0; l < kLanes; ++l) {
           const int k = b * kLanes + l;
           const float s = k >= K ? std::numeric_limits<float>::infinity()
-                                 : (params_.weighting == Weighting::kCostToGo ? sanitize(c[t][l]) : cost_[k]);
+                                 : (params_.weighting == Weighting::kCostToGo ? finite_or_inf(c[t][l]) : cost_[k]);
           weight[l] = weight_exp(-(s - min_[t]) * inv_lambda);
           weight_sum += weight[l];
         }

@@ -31,7 +31,13 @@ struct MppiParams {
   Vec6<float> u_max = Vec6<float>::Constant(std::numeric_limits<float>::infinity());
   float dt = 0.02f;  ///< control period and rollout step [s]
   Weighting weighting = Weighting::kWholeTrajectory;
-  bool keep_nominal_sample = false;                  ///< sample 0 uses du = 0
+  bool keep_nominal_sample = false;  ///< sample 0 uses du = 0
+  /// Antithetic pairs: sample 2i+1 uses -du of sample 2i. The estimate of
+  /// eq. 13 stays unbiased, and the even part of the cost (the squared drift
+  /// of the noise, which says nothing about the gradient) no longer decides
+  /// the weights inside a pair. With keep_nominal_sample, samples 0 and 1
+  /// are both noise-free.
+  bool antithetic = false;
   Smoothing smoothing = Smoothing::kSavitzkyGolay9;  ///< of the sequence after each update (smoothing.hpp)
   std::uint64_t seed = 1;
 

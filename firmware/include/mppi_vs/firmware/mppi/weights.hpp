@@ -1,8 +1,12 @@
-// The exponential of the MPPI weights, w = exp(-(S - S_min) / lambda).
+// The MPPI weights, w = exp(-(S - S_min) / lambda), the cost-to-go, and the
+// fixed-point sums that make the weighted average exact in any order.
 #pragma once
 
 #include <cstdint>
 #include <cstring>
+#include <limits>
+
+#include "mppi_vs/model/math.hpp"
 
 namespace mppi_vs::mppi {
 
@@ -27,6 +31,34 @@ inline float weight_exp(float x) {
   float scale;
   std::memcpy(&scale, &bits, sizeof scale);
   return zero ? 0.0f : p * scale;
+}
+
+/// A cost as it enters the weights: NaN and infinities become +inf (weight 0).
+inline float finite_or_inf(float s) { return dmath::is_finite(s) ? s : std::numeric_limits<float>::infinity(); }
+
+/// The cost-to-go S_{t,k} from each step t, in place (suffix sums over t).
+template <int T, int L>
+void cost_to_go(float (&c)[T][L]) {
+  alignas(64) float acc[L] = {};
+  for (int t = T - 1; t >= 0; --t)
+    for (int l = 0; l < L; ++l) {
+      acc[l] += c[t][l];
+      c[t][l] = acc[l];
+    }
+}
+
+/// Fixed point with 2^-40 resolution for the exact sums. Every weight is at
+/// most 1 and every |du| below 100 x 5.8 (sigma <= 100 by validate(); the
+/// Box-Muller radius is below 5.8 as u1 >= 2^-24, gaussian.hpp), so for K <= 4096 the
+/// sum over all samples stays below 2^22, 2^62 in fixed point: no overflow
+/// in any order. The saturation at +-2^22 only guards against what
+/// validation missed; NaN maps to 0.
+inline std::int64_t to_fixed(float x) {
+  constexpr float kScale = 0x1.0p40f;
+  constexpr float kLimit = 0x1.0p22f;
+  if (!(x == x)) return 0;  // NOLINT(misc-redundant-expression): the NaN test
+  const float c = x > kLimit ? kLimit : (x < -kLimit ? -kLimit : x);
+  return static_cast<std::int64_t>(c * kScale);
 }
 
 }  // namespace mppi_vs::mppi
