@@ -11,98 +11,6 @@
 
 namespace mppi_vs::sim {
 
-const char* cli_help() {
-  return R"(Usage: mppi_vs_sim --scheme SCHEME --init tx ty tz tux tuy tuz [options]
-
-Runs one visual-servoing task on the simulated Afma6 gantry (eye-in-hand
-camera, four points) and prints a JSON summary.
-
-Poses are the camera pose in the object frame, oPc = (t, theta-u), as the paper
-writes them: translation in metres, theta-u in degrees.
-
-Task:
-  --scheme S          c-ibvs, c-3dvs, c-pbvs (classical laws) or
-                      mppi-ibvs, mppi-3dvs, mppi-pbvs (required)
-  --init 6 numbers    initial camera pose (required)
-  --desired 6 numbers desired camera pose (default oPc1* = 0 0 -0.75 0 0 0);
-                      'pc2' selects oPc2* = 0.076 0.202 -0.727 10 -10 -15
-  --duration S        simulated time [s] (default 60)
-  --case N            IBVS interaction matrix L_hat: 0 current features and
-                      propagated depth, 1 current features and desired depth,
-                      2 desired features and depth, 3 mean of 0 and 2 (default 0)
-  --lambda L          > 0: gain of a classical law [1/s] (default 0.5), or the
-                      MPPI inverse temperature (default 100 IBVS, 1e-2 3DVS,
-                      1e-3 PBVS)
-  --noise             uniform noise +-1 px on the pixels, +-0.5 cm on 3D points
-  --calib DF DRU DRV DU0 DV0
-                      relative errors of the controller's camera model: focal
-                      length, pixel sizes rho_u, rho_v, principal point u0, v0
-                      (e.g. 0.3 -0.2 0.2 -0.15 0.15 for the paper's Test 17)
-  --seed N            seed of the sensor noise and the MPPI streams (default 1)
-  --joint-limits legacy|visp37
-                      Afma6 joint limits: before ViSP 3.7 (default) or 3.7's
-
-Faults of the feature path (none by default):
-  --drop-rate P       each period's frame is lost with probability P
-  --latency N         frames arrive N periods after capture
-  --noise-burst START DURATION PX
-                      uniform noise +-PX on every pixel during the window [s]
-  --occlude POINT START DURATION
-                      point 1..4 is not tracked during the window [s]
-  A frame that does not come, comes too late (older than 100 ms) or has a
-  lost point makes the controller command zero velocity that period.
-
-MPPI (defaults: the paper's Table I):
-  --samples K --horizon T
-                      samples and horizon steps, one of the compiled
-                      configurations (default 2000 175; see the error message
-                      of an unsupported pair for the list)
-  --sigma s1 .. s6    the paper's Sigma_u numbers (default Table I:
-                      0.02 0.01 0.01 0.02 0.02 0.01)
-  --sigma-reading std-cost|std|variance
-                      how they are used (the paper is ambiguous): std-cost
-                      (default) samples du with standard deviations s and
-                      builds the control cost R = lambda/2 inv(diag(s)); std
-                      uses s^2 for both; variance uses s for both (the reading
-                      of shared/reference/paper-protocol.md)
-  --vmax V --wmax W   bounds |v_i| <= V [m/s], |w_i| <= W [rad/s] of the clamp
-                      g(v) inside the dynamics (default none)
-  --zmax Z            MPPI-IBVS 3D constraint: penalize depths beyond Z [m]
-  --visibility none|eq17|eq18
-                      MPPI-PBVS visibility treatment (default none)
-  --weighting whole|cost-to-go
-                      weights from whole-trajectory costs (default) or from the
-                      cost-to-go of each step
-  --smoothing savgol|none
-                      smooth the control sequence after each update with a
-                      9-point quadratic Savitzky-Golay filter (default, as the
-                      GPU MPPI the paper builds on does; the paper does not
-                      say), or not
-  --keep-nominal      keep one noise-free sample
-  --threads N         worker threads for the samples, 1..4 (default 1); the
-                      result is bit-identical for any N
-
-Output:
-  --trajectory FILE   write one CSV row per control period
-  --summary-json FILE write the JSON summary to FILE ('-': stdout, default)
-  --help              this text
-
-Summary fields: converged, convergence_time_s (first time the error is below
-0.6 px for IBVS, 3 mm for 3DVS and PBVS; null if never), r_lm, p_out, r_jl
-(0/1, the paper's exclusive outcome classes: p_out if a point left the image,
-the robot then stops; else success if the final pose meets the R_LM test
-MSE1 < 1e-5 m^2, MSE2 < 1e-4 rad^2; else r_jl if the robot stopped on a joint
-limit at some time; else r_lm), joint_limit_stop_steps (steps stopped on a
-limit, also when the controller got away), success,
-final_translation_error_m, final_rotation_error_deg, steps, and over every
-command: commands_finite, max_abs_v, max_abs_w [m/s, rad/s], faulted_steps
-(periods whose status was not ok).
-
-Exit status: 0 on a completed run (whatever its outcome), 2 on bad arguments
-or an initial pose that cannot be reached or does not see all four points.
-)";
-}
-
 namespace {
 
 bool to_double(const char* s, double& out) {
@@ -227,33 +135,6 @@ std::map<std::string, Handler> task_handlers() {
     o.spec.seed = o.spec.mppi.seed = static_cast<std::uint64_t>(n);
     return "";
   };
-  h["--drop-rate"] = [](Args& a, CliOptions& o) -> std::string {
-    double p = -1.0;
-    if (!to_double(a.take(), p) || !(p >= 0.0 && p < 1.0)) return "--drop-rate expects a probability in [0, 1)";
-    o.spec.faults.drop_rate = p;
-    return "";
-  };
-  h["--latency"] = [](Args& a, CliOptions& o) -> std::string {
-    long n = 0;
-    if (!to_int(a.take(), n) || n < 0 || n > 50) return "--latency expects 0..50 periods";
-    o.spec.faults.latency_frames = static_cast<int>(n);
-    return "";
-  };
-  h["--noise-burst"] = [](Args& a, CliOptions& o) -> std::string {
-    double b[3];
-    if (!a.numbers(3, b) || b[0] < 0.0 || b[1] < 0.0 || b[2] < 0.0)
-      return "--noise-burst expects START DURATION [s] PX, all >= 0";
-    o.spec.faults.burst_start_s = b[0], o.spec.faults.burst_duration_s = b[1], o.spec.faults.burst_px = b[2];
-    return "";
-  };
-  h["--occlude"] = [](Args& a, CliOptions& o) -> std::string {
-    double b[3];
-    if (!a.numbers(3, b) || !(b[0] == 1 || b[0] == 2 || b[0] == 3 || b[0] == 4) || b[1] < 0.0 || b[2] < 0.0)
-      return "--occlude expects POINT (1..4) START DURATION [s]";
-    o.spec.faults.occluded_point = static_cast<int>(b[0]) - 1;
-    o.spec.faults.occlusion_start_s = b[1], o.spec.faults.occlusion_duration_s = b[2];
-    return "";
-  };
   h["--joint-limits"] = [](Args& a, CliOptions& o) {
     return choose<afma6::JointLimits<double>>(
         a, {{"legacy", afma6::JointLimits<double>::legacy()}, {"visp37", afma6::JointLimits<double>::visp37()}},
@@ -285,6 +166,62 @@ void add_mppi_handlers(std::map<std::string, Handler>& h) {
                                        {"variance", mppi::SigmaReading::kVariance}},
                                       o.spec.mppi.sigma_reading, "--sigma-reading expects std-cost, std or variance");
   };
+  h["--weighting"] = [](Args& a, CliOptions& o) {
+    return choose<mppi::Weighting>(
+        a, {{"whole", mppi::Weighting::kWholeTrajectory}, {"cost-to-go", mppi::Weighting::kCostToGo}},
+        o.spec.mppi.weighting, "--weighting expects whole or cost-to-go");
+  };
+  h["--smoothing"] = [](Args& a, CliOptions& o) {
+    return choose<mppi::Smoothing>(a, {{"none", mppi::Smoothing::kNone}, {"savgol", mppi::Smoothing::kSavitzkyGolay9}},
+                                   o.spec.mppi.smoothing, "--smoothing expects none or savgol");
+  };
+  h["--keep-nominal"] = [](Args&, CliOptions& o) {
+    o.spec.mppi.keep_nominal_sample = true;
+    return std::string();
+  };
+  h["--antithetic"] = [](Args&, CliOptions& o) {
+    o.spec.mppi.antithetic = true;
+    return std::string();
+  };
+  h["--threads"] = [](Args& a, CliOptions& o) -> std::string {
+    long n = 0;
+    if (!to_int(a.take(), n) || n < 1 || n > 4) return "--threads expects 1, 2, 3 or 4";
+    o.spec.mppi.threads = static_cast<int>(n);
+    return "";
+  };
+}
+
+void add_fault_handlers(std::map<std::string, Handler>& h) {
+  h["--drop-rate"] = [](Args& a, CliOptions& o) -> std::string {
+    double p = -1.0;
+    if (!to_double(a.take(), p) || !(p >= 0.0 && p < 1.0)) return "--drop-rate expects a probability in [0, 1)";
+    o.spec.faults.drop_rate = p;
+    return "";
+  };
+  h["--latency"] = [](Args& a, CliOptions& o) -> std::string {
+    long n = 0;
+    if (!to_int(a.take(), n) || n < 0 || n > 50) return "--latency expects 0..50 periods";
+    o.spec.faults.latency_frames = static_cast<int>(n);
+    return "";
+  };
+  h["--noise-burst"] = [](Args& a, CliOptions& o) -> std::string {
+    double b[3];
+    if (!a.numbers(3, b) || b[0] < 0.0 || b[1] < 0.0 || b[2] < 0.0)
+      return "--noise-burst expects START DURATION [s] PX, all >= 0";
+    o.spec.faults.burst_start_s = b[0], o.spec.faults.burst_duration_s = b[1], o.spec.faults.burst_px = b[2];
+    return "";
+  };
+  h["--occlude"] = [](Args& a, CliOptions& o) -> std::string {
+    double b[3];
+    if (!a.numbers(3, b) || !(b[0] == 1 || b[0] == 2 || b[0] == 3 || b[0] == 4) || b[1] < 0.0 || b[2] < 0.0)
+      return "--occlude expects POINT (1..4) START DURATION [s]";
+    o.spec.faults.occluded_point = static_cast<int>(b[0]) - 1;
+    o.spec.faults.occlusion_start_s = b[1], o.spec.faults.occlusion_duration_s = b[2];
+    return "";
+  };
+}
+
+void add_constraint_handlers(std::map<std::string, Handler>& h) {
   h["--vmax"] = [](Args& a, CliOptions& o) {
     return a.positive(o.spec.mppi.v_max) ? "" : "--vmax expects a number > 0";
   };
@@ -301,25 +238,9 @@ void add_mppi_handlers(std::map<std::string, Handler>& h) {
                                          {"eq18", mppi::PbvsVisibility::kEq18}},
                                         o.spec.mppi.visibility, "--visibility expects none, eq17 or eq18");
   };
-  h["--weighting"] = [](Args& a, CliOptions& o) {
-    return choose<mppi::Weighting>(
-        a, {{"whole", mppi::Weighting::kWholeTrajectory}, {"cost-to-go", mppi::Weighting::kCostToGo}},
-        o.spec.mppi.weighting, "--weighting expects whole or cost-to-go");
-  };
-  h["--smoothing"] = [](Args& a, CliOptions& o) {
-    return choose<mppi::Smoothing>(a, {{"none", mppi::Smoothing::kNone}, {"savgol", mppi::Smoothing::kSavitzkyGolay9}},
-                                   o.spec.mppi.smoothing, "--smoothing expects none or savgol");
-  };
-  h["--keep-nominal"] = [](Args&, CliOptions& o) {
-    o.spec.mppi.keep_nominal_sample = true;
-    return std::string();
-  };
-  h["--threads"] = [](Args& a, CliOptions& o) -> std::string {
-    long n = 0;
-    if (!to_int(a.take(), n) || n < 1 || n > 4) return "--threads expects 1, 2, 3 or 4";
-    o.spec.mppi.threads = static_cast<int>(n);
-    return "";
-  };
+}
+
+void add_output_handlers(std::map<std::string, Handler>& h) {
   h["--trajectory"] = [](Args& a, CliOptions& o) -> std::string {
     if (!a.take()) return "--trajectory expects a file name";
     o.trajectory_path = a.argv[a.i];
@@ -344,7 +265,10 @@ namespace {
 
 CliParse parse_flags(int argc, char** argv, CliOptions& opt, std::string& err) {
   auto handlers = task_handlers();
+  add_fault_handlers(handlers);
   add_mppi_handlers(handlers);
+  add_constraint_handlers(handlers);
+  add_output_handlers(handlers);
   for (Args a{argc, argv, 1}; a.i < argc; ++a.i) {
     const std::string flag = argv[a.i];
     if (flag == "--help" || flag == "-h") return CliParse::kHelp;
@@ -378,6 +302,7 @@ bool apply_task_flags(const std::vector<std::string>& tokens, CliOptions& opt, s
   std::vector<std::string> words{"task"};  // argv[0]
   words.insert(words.end(), tokens.begin(), tokens.end());
   std::vector<char*> argv;
+  argv.reserve(words.size());
   for (std::string& w : words) argv.push_back(w.data());
   const CliParse parsed = parse_flags(static_cast<int>(argv.size()), argv.data(), opt, err);
   if (parsed == CliParse::kHelp) err = "--help is not a task flag";

@@ -67,12 +67,12 @@ constexpr bool kIsDouble = std::is_same_v<T, double>;
 
 template <class T>
 inline bool is_nan(T x) {
-  return x != x;
+  return x != x;  // NOLINT(misc-redundant-expression): IEEE 754's NaN test, no libm
 }
 /// True for any value that is neither NaN nor infinite.
 template <class T>
 inline bool is_finite(T x) {
-  return (x - x) == (x - x);
+  return (x - x) == (x - x);  // NOLINT(misc-redundant-expression): inf - inf and NaN are NaN
 }
 template <class T>
 inline T abs(T x) {

@@ -42,7 +42,7 @@ template <class Derived>
 inline bool all_finite(const Eigen::MatrixBase<Derived>& m) {
   for (Eigen::Index i = 0; i < m.size(); ++i) {
     const auto x = m.coeff(i);
-    if (!((x - x) == (x - x))) return false;
+    if (!((x - x) == (x - x))) return false;  // NOLINT(misc-redundant-expression): NaN for inf and NaN
   }
   return true;
 }

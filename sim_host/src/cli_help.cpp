@@ -1,0 +1,99 @@
+// The text of mppi_vs_sim --help (data, kept apart from the parser).
+#include "mppi_vs/sim/cli.hpp"
+
+namespace mppi_vs::sim {
+
+const char* cli_help() {
+  return R"(Usage: mppi_vs_sim --scheme SCHEME --init tx ty tz tux tuy tuz [options]
+
+Runs one visual-servoing task on the simulated Afma6 gantry (eye-in-hand
+camera, four points) and prints a JSON summary.
+
+Poses are the camera pose in the object frame, oPc = (t, theta-u), as the paper
+writes them: translation in metres, theta-u in degrees.
+
+Task:
+  --scheme S          c-ibvs, c-3dvs, c-pbvs (classical laws) or
+                      mppi-ibvs, mppi-3dvs, mppi-pbvs (required)
+  --init 6 numbers    initial camera pose (required)
+  --desired 6 numbers desired camera pose (default oPc1* = 0 0 -0.75 0 0 0);
+                      'pc2' selects oPc2* = 0.076 0.202 -0.727 10 -10 -15
+  --duration S        simulated time [s] (default 60)
+  --case N            IBVS interaction matrix L_hat: 0 current features and
+                      propagated depth, 1 current features and desired depth,
+                      2 desired features and depth, 3 mean of 0 and 2 (default 0)
+  --lambda L          > 0: gain of a classical law [1/s] (default 0.5), or the
+                      MPPI inverse temperature (default 100 IBVS, 1e-2 3DVS,
+                      1e-3 PBVS)
+  --noise             uniform noise +-1 px on the pixels, +-0.5 cm on 3D points
+  --calib DF DRU DRV DU0 DV0
+                      relative errors of the controller's camera model: focal
+                      length, pixel sizes rho_u, rho_v, principal point u0, v0
+                      (e.g. 0.3 -0.2 0.2 -0.15 0.15 for the paper's Test 17)
+  --seed N            seed of the sensor noise and the MPPI streams (default 1)
+  --joint-limits legacy|visp37
+                      Afma6 joint limits: before ViSP 3.7 (default) or 3.7's
+
+Faults of the feature path (none by default):
+  --drop-rate P       each period's frame is lost with probability P
+  --latency N         frames arrive N periods after capture
+  --noise-burst START DURATION PX
+                      uniform noise +-PX on every pixel during the window [s]
+  --occlude POINT START DURATION
+                      point 1..4 is not tracked during the window [s]
+  A frame that does not come, comes too late (older than 100 ms) or has a
+  lost point makes the controller command zero velocity that period.
+
+MPPI (defaults: the paper's Table I):
+  --samples K --horizon T
+                      samples and horizon steps, one of the compiled
+                      configurations (default 2000 175; see the error message
+                      of an unsupported pair for the list)
+  --sigma s1 .. s6    the paper's Sigma_u numbers (default Table I:
+                      0.02 0.01 0.01 0.02 0.02 0.01)
+  --sigma-reading std-cost|std|variance
+                      how they are used (the paper is ambiguous): std-cost
+                      (default) samples du with standard deviations s and
+                      builds the control cost R = lambda/2 inv(diag(s)); std
+                      uses s^2 for both; variance uses s for both (the reading
+                      of shared/reference/paper-protocol.md)
+  --vmax V --wmax W   bounds |v_i| <= V [m/s], |w_i| <= W [rad/s] of the clamp
+                      g(v) inside the dynamics (default none)
+  --zmax Z            MPPI-IBVS 3D constraint: penalize depths beyond Z [m]
+  --visibility none|eq17|eq18
+                      MPPI-PBVS visibility treatment (default none)
+  --weighting whole|cost-to-go
+                      weights from whole-trajectory costs (default) or from the
+                      cost-to-go of each step
+  --smoothing savgol|none
+                      smooth the control sequence after each update with a
+                      9-point quadratic Savitzky-Golay filter (default, as the
+                      GPU MPPI the paper builds on does; the paper does not
+                      say), or not
+  --keep-nominal      keep one noise-free sample
+  --antithetic        draw the samples in antithetic pairs (du, -du)
+  --threads N         worker threads for the samples, 1..4 (default 1); the
+                      result is bit-identical for any N
+
+Output:
+  --trajectory FILE   write one CSV row per control period
+  --summary-json FILE write the JSON summary to FILE ('-': stdout, default)
+  --help              this text
+
+Summary fields: converged, convergence_time_s (first time the error is below
+0.6 px for IBVS, 3 mm for 3DVS and PBVS; null if never), r_lm, p_out, r_jl
+(0/1, the paper's exclusive outcome classes: p_out if a point left the image,
+the robot then stops; else success if the final pose meets the R_LM test
+MSE1 < 1e-5 m^2, MSE2 < 1e-4 rad^2; else r_jl if the robot stopped on a joint
+limit at some time; else r_lm), joint_limit_stop_steps (steps stopped on a
+limit, also when the controller got away), success,
+final_translation_error_m, final_rotation_error_deg, steps, and over every
+command: commands_finite, max_abs_v, max_abs_w [m/s, rad/s], faulted_steps
+(periods whose status was not ok).
+
+Exit status: 0 on a completed run (whatever its outcome), 2 on bad arguments
+or an initial pose that cannot be reached or does not see all four points.
+)";
+}
+
+}  // namespace mppi_vs::sim
