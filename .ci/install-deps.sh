@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # Installs what the builds need, from Debian's packages. Idempotent.
 #   bash .ci/install-deps.sh          host build (cmake, g++, Eigen, GoogleTest, Benchmark, GNU parallel,
-#                                     clang and its libFuzzer runtime for the fuzz preset)
+#                                     clang and its libFuzzer runtime for the fuzz preset, clang-tidy)
 #   bash .ci/install-deps.sh --cross  also the Cortex-M7 and aarch64 cross compilers and QEMU
 set -euo pipefail
 packages=(cmake ninja-build g++ libeigen3-dev libgtest-dev googletest libbenchmark-dev parallel
-          clang libclang-rt-14-dev)
+          clang libclang-rt-14-dev clang-tidy)
 if [ "${1:-}" = "--cross" ]; then
   packages+=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib picolibc-arm-none-eabi
              qemu-system-arm qemu-user crossbuild-essential-arm64)

@@ -26,7 +26,7 @@ void BM_Step(benchmark::State& state) {
   const auto f = frame_at(pose_from_paper(0.44f, -0.23f, -1.35f, 10.95f, -20.48f, -50.15f));
   if (law.reset(f) != Status::kOk) state.SkipWithError("reset failed");
   Vec6<float> v;
-  for (auto _ : state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop idiom
     benchmark::DoNotOptimize(law.step(f, v));
     benchmark::DoNotOptimize(v.data());
   }
@@ -36,7 +36,7 @@ void BM_PseudoInverse8x6(benchmark::State& state) {
   Mat<float, 8, 6> A;
   for (int k = 0; k < A.size(); ++k) A(k) = static_cast<float>((k * 37) % 11) - 5.0f + (k % 6 == 0 ? 1.0f : 0.0f);
   Mat<float, 6, 8> P;
-  for (auto _ : state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop idiom
     benchmark::DoNotOptimize(pseudo_inverse(A, P));
     benchmark::DoNotOptimize(P.data());
   }

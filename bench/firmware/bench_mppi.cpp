@@ -78,7 +78,7 @@ void BM_MppiStep(benchmark::State& state) {
   c->reset(f);
   platform::ThreadPool pool(static_cast<int>(state.range(0)));
   Vec6<float> v;
-  for (auto _ : state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop idiom
     benchmark::DoNotOptimize(c->step(f, v, pool));
     benchmark::DoNotOptimize(v.data());
   }
@@ -90,7 +90,7 @@ void BM_GaussianLanes(benchmark::State& state) {
   mppi::GaussianLanes<16> g;
   g.seed(1, 2, 0);
   alignas(64) float z0[16], z1[16];
-  for (auto _ : state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop idiom
     g.next_pair(z0, z1);
     benchmark::DoNotOptimize(z0);
     benchmark::DoNotOptimize(z1);
@@ -128,7 +128,7 @@ void BM_ReferenceMppiIbvs(benchmark::State& state) {
     x0(2 * i + 1) = frame.uv[static_cast<std::size_t>(i)](1);
     x0(8 + i) = frame.cP[static_cast<std::size_t>(i)](2);
   }
-  for (auto _ : state) benchmark::DoNotOptimize(ref.solve(x0));
+  for (auto _ : state) benchmark::DoNotOptimize(ref.solve(x0));  // NOLINT(clang-analyzer-deadcode.DeadStores)
   state.SetItemsProcessed(state.iterations() * K * T);
 }
 }  // namespace

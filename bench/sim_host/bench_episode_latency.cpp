@@ -20,7 +20,7 @@ void BM_EpisodeStepLatency(benchmark::State& state) {
   t.duration_s = static_cast<double>(state.range(1));
   t.mppi.threads = static_cast<int>(state.range(0));
   std::vector<double> ms;
-  for (auto _ : state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop idiom
     std::vector<sim::TrajectorySample> traj;
     traj.reserve(5000);
     std::string err;

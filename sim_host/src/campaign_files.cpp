@@ -73,7 +73,7 @@ bool parse_test_row(const std::string& line, const std::string& extra, CampaignT
   if (f.size() != 7) return why = "expected 7 ';'-separated fields", false;
   int counts[4];
   for (int i = 0; i < 4; ++i)
-    if (!to_int(trim(f[static_cast<size_t>(3 + i)]), counts[i]) || counts[i] < 0) return why = "bad paper count", false;
+    if (!to_int(trim(f[3 + static_cast<size_t>(i)]), counts[i]) || counts[i] < 0) return why = "bad paper count", false;
   if (!to_int(trim(f[0]), t.id) || t.id < 1) return why = "bad test id", false;
   t.description = trim(f[1]);
   t.args = trim(f[2]);

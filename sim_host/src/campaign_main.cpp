@@ -133,6 +133,7 @@ int run_campaign(const CampaignOptions& opt, const std::vector<CampaignTest>& te
   }
   run.out = opt.out_path.empty() ? &std::cout : &file;
   std::vector<std::thread> workers;
+  workers.reserve(static_cast<size_t>(opt.jobs));
   for (int j = 0; j < opt.jobs; ++j) workers.emplace_back([&run] { run.worker(); });
   for (std::thread& w : workers) w.join();
   if (opt.progress) std::fputc('\n', stderr);

@@ -1,6 +1,7 @@
 // The campaign's Markdown report: our Table II beside the paper's, and the
 // convergence-time statistics (campaign.hpp).
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
 
@@ -41,7 +42,7 @@ std::string counts(int a, int b, int c, int d) {
 
 // Quantile q of sorted values (nearest rank).
 double quantile(const std::vector<double>& v, double q) {
-  const size_t i = static_cast<size_t>(q * static_cast<double>(v.size() - 1) + 0.5);
+  const size_t i = static_cast<size_t>(std::lround(q * static_cast<double>(v.size() - 1)));
   return v[std::min(i, v.size() - 1)];
 }
 

@@ -144,7 +144,9 @@ int histograms(const std::string& prefix, const std::vector<std::string>& inputs
                "convergence time [s]", "episodes");
     for (const auto& [b, n] : counts) c.add_bar(b * bin, (b + 1) * bin, n, kColors[color % 6]);
     ++color;
-    if (!write_file(prefix + "-" + scheme + ".svg", c.svg())) return 1;
+    std::string path = prefix;
+    path += "-" + scheme + ".svg";
+    if (!write_file(path, c.svg())) return 1;
   }
   return 0;
 }

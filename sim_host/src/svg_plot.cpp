@@ -94,11 +94,16 @@ std::string SvgChart::svg(int width, int height) const {
   s += "<rect x=\"" + f2(L) + "\" y=\"" + f2(T) + "\" width=\"" + f2(w) + "\" height=\"" + f2(h) +
        "\" fill=\"none\" stroke=\"#444\"/>\n";
   const double sx = tick_step(x1 - x0), sy = tick_step(y1 - y0);
-  for (double t = std::ceil(x0 / sx) * sx; t <= x1 + 1e-9 * sx; t += sx)
+  // Ticks by integer index (a float loop counter would accumulate rounding).
+  const long nx0 = std::lround(std::ceil(x0 / sx)), ny0 = std::lround(std::ceil(y0 / sy));
+  for (long n = nx0; static_cast<double>(n) * sx <= x1 + 1e-9 * sx; ++n) {
+    const double t = static_cast<double>(n) * sx;
     s += "<line x1=\"" + f2(X(t)) + "\" y1=\"" + f2(T + h) + "\" x2=\"" + f2(X(t)) + "\" y2=\"" + f2(T) +
          "\" stroke=\"#eee\"/><text x=\"" + f2(X(t)) + "\" y=\"" + f2(T + h + 16) + "\" text-anchor=\"middle\">" +
          tick_label(t) + "</text>\n";
-  for (double t = std::ceil(y0 / sy) * sy; t <= y1 + 1e-9 * sy; t += sy) {
+  }
+  for (long n = ny0; static_cast<double>(n) * sy <= y1 + 1e-9 * sy; ++n) {
+    const double t = static_cast<double>(n) * sy;
     const double py = log_y_ ? Y(std::pow(10.0, t)) : Y(t);
     s += "<line x1=\"" + f2(L) + "\" y1=\"" + f2(py) + "\" x2=\"" + f2(L + w) + "\" y2=\"" + f2(py) +
          "\" stroke=\"#eee\"/><text x=\"" + f2(L - 6) + "\" y=\"" + f2(py + 4) + "\" text-anchor=\"end\">" +

@@ -5,6 +5,7 @@
 
 #include <cstring>
 #include <limits>
+#include <utility>
 
 #include "mppi_reference.hpp"
 #include "mppi_vs/firmware/mppi/controller.hpp"
@@ -82,7 +83,7 @@ double max_gap_against_reference(const Model& model, MppiParams p, test::Referen
                                  test::ReferenceMppi::Cost q, const Eigen::VectorXd& x0d) {
   MppiCore<Model, kK, kT> core;
   EXPECT_EQ(core.configure(p, model), Status::kOk);
-  test::ReferenceMppi ref(kK, kT, p, f, q);
+  test::ReferenceMppi ref(kK, kT, p, std::move(f), std::move(q));
   float x0[Model::kStateDim];
   for (int i = 0; i < Model::kStateDim; ++i) x0[i] = static_cast<float>(x0d(i));
   double gap = 0.0;
@@ -170,8 +171,9 @@ TEST(MppiReference, Dvs3dAndPbvsAgreeWithReference) {
 }
 
 double max_relative_gap(const MppiParams& p, InteractionCase c) {
-  const auto [f, q] = reference_ibvs(c);
-  return max_gap_against_reference(ibvs_model(c), p, f, q, ibvs_state(test::frame_at(kStart)));
+  auto fq = reference_ibvs(c);
+  return max_gap_against_reference(ibvs_model(c), p, std::move(fq.first), std::move(fq.second),
+                                   ibvs_state(test::frame_at(kStart)));
 }
 
 TEST(MppiReference, IbvsAgreesWithReferenceAtPaperTemperature) {
@@ -241,7 +243,9 @@ std::vector<Vec6<float>> closed_loop(int steps, Executor& ex, std::uint64_t seed
 bool bit_identical(const std::vector<Vec6<float>>& a, const std::vector<Vec6<float>>& b) {
   if (a.size() != b.size()) return false;
   for (std::size_t k = 0; k < a.size(); ++k)
-    if (std::memcmp(a[k].data(), b[k].data(), sizeof(float) * 6) != 0) return false;
+    // The bits themselves, on purpose: -0 vs +0 or two NaNs must count as different.
+    if (std::memcmp(a[k].data(), b[k].data(), sizeof(float) * 6) != 0)  // NOLINT(bugprone-suspicious-memory-comparison)
+      return false;
   return true;
 }
 }  // namespace

@@ -75,8 +75,11 @@ TEST(MppiTasks, EpisodeIsBitIdenticalAcrossRunsAndThreadCounts) {
   run_task(t, &c);
   ASSERT_EQ(a.size(), b.size());
   ASSERT_EQ(a.size(), c.size());
+  // Bit-identical, on purpose: value equality would let -0 == +0 pass.
+  // NOLINTBEGIN(bugprone-suspicious-memory-comparison)
   for (std::size_t k = 0; k < a.size(); ++k) {
     EXPECT_EQ(std::memcmp(a[k].v_c.data(), b[k].v_c.data(), sizeof(double) * 6), 0) << k;
     EXPECT_EQ(std::memcmp(a[k].v_c.data(), c[k].v_c.data(), sizeof(double) * 6), 0) << k;
   }
+  // NOLINTEND(bugprone-suspicious-memory-comparison)
 }
