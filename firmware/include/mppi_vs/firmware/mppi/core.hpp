@@ -155,8 +155,9 @@ class MppiCore {
   }
 
   // The perturbations of block b at time t; lane 0 of block 0 stays at
-  // du = 0 if the nominal sample is kept. Called in the same order by both
-  // passes, so both see the same noise.
+  // du = 0 if the nominal sample is kept, and with antithetic pairs every
+  // odd lane mirrors the lane before it (its own stream is drawn, unused).
+  // Called in the same order by both passes, so both see the same noise.
   void draw_noise(GaussianLanes<kLanes>& g, int b, float (&du)[6][kLanes]) const {
     alignas(64) float z[6][kLanes];
     g.next_pair(z[0], z[1]);
