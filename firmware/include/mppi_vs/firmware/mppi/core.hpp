@@ -87,12 +87,14 @@ class MppiCore {
     for (int i = 0; i < kStateDim; ++i)
       if (!dmath::is_finite(x0[i])) return Status::kNonFiniteInput;
     clear_accumulators();
-    if (!run_blocks(executor, deadline, [&](int b, int w) { rollout_block(x0, b, w); })) return overrun(u0);
+    if (!run_until_deadline(executor, kBlocks, deadline, skipped_, [&](int b, int w) { rollout_block(x0, b, w); }))
+      return overrun(u0);
     if (!compute_weights()) {
       ++step_;
       return Status::kNoValidSample;
     }
-    if (!run_blocks(executor, deadline, [&](int b, int w) { accumulate_block(x0, b, w); })) return overrun(u0);
+    if (!run_until_deadline(executor, kBlocks, deadline, skipped_, [&](int b, int w) { accumulate_block(x0, b, w); }))
+      return overrun(u0);
     apply_update();
     if (params_.smoothing == Smoothing::kSavitzkyGolay9)
       smoother_.smooth(u_, params_.u_min.data(), params_.u_max.data());
@@ -114,23 +116,6 @@ class MppiCore {
  private:
   static float clamp(float x, float lo, float hi) { return x < lo ? lo : (x > hi ? hi : x); }
 
-  // Runs fn over the blocks unless the deadline expires first; false if any
-  // block was skipped (each worker flags its own, so no data race).
-  template <class Executor, class Fn>
-  bool run_blocks(Executor& executor, const Deadline& deadline, const Fn& fn) {
-    for (bool& f : skipped_) f = false;
-    executor.run(kBlocks, [&](int b, int w) {
-      if (skipped_[w] || deadline.expired()) {
-        skipped_[w] = true;
-        return;
-      }
-      fn(b, w);
-    });
-    for (bool f : skipped_)
-      if (f) return false;
-    return true;
-  }
-
   // The fallback of an overrun: last period's plan for now, then the shift.
   Status overrun(Vec6<float>& u0) {
     emit_and_shift(u0);
@@ -146,12 +131,9 @@ class MppiCore {
   }
 
   void clear_accumulators() {
+    sums_.clear();
     for (int w = 0; w < W; ++w)
-      for (int t = 0; t < T; ++t) {
-        den_[w][t] = 0;
-        ctg_min_[w][t] = std::numeric_limits<float>::infinity();
-        for (int j = 0; j < 6; ++j) num_[w][t][j] = 0;
-      }
+      for (int t = 0; t < T; ++t) ctg_min_[w][t] = std::numeric_limits<float>::infinity();
   }
 
   // The perturbations of block b at time t; lane 0 of block 0 stays at
@@ -274,25 +256,18 @@ class MppiCore {
       }
       // The block's sum in lane order (fixed, so deterministic), then one
       // exact fixed-point addition per block.
-      den_[w][t] += to_fixed(weight_sum);
-      for (int j = 0; j < 6; ++j) {
-        float block_sum = 0.0f;
-        for (int l = 0; l < kLanes; ++l) block_sum += weight[l] * du[j][l];
-        num_[w][t][j] += to_fixed(block_sum);
-      }
+      float block_sum[6] = {};
+      for (int j = 0; j < 6; ++j)
+        for (int l = 0; l < kLanes; ++l) block_sum[j] += weight[l] * du[j][l];
+      sums_.add(w, t, weight_sum, block_sum);
     }
   }
 
   void apply_update() {
     for (int t = 0; t < T; ++t) {
-      std::int64_t den = 0;
-      for (int w = 0; w < W; ++w) den += den_[w][t];
-      for (int j = 0; j < 6; ++j) {
-        std::int64_t num = 0;
-        for (int w = 0; w < W; ++w) num += num_[w][t][j];
-        const float delta = den > 0 ? static_cast<float>(static_cast<double>(num) / static_cast<double>(den)) : 0.0f;
-        u_[t][j] = clamp(u_[t][j] + delta, params_.u_min(j), params_.u_max(j));
-      }
+      float delta[6];
+      sums_.delta(t, delta);
+      for (int j = 0; j < 6; ++j) u_[t][j] = clamp(u_[t][j] + delta[j], params_.u_min(j), params_.u_max(j));
     }
   }
 
@@ -314,8 +289,7 @@ class MppiCore {
   float cost_[K] = {};
   float min_[T] = {};
   float ctg_min_[W][T] = {};
-  std::int64_t num_[W][T][6] = {};
-  std::int64_t den_[W][T] = {};
+  WeightedSums<W, T> sums_;
   alignas(64) float scratch_[W][T][kLanes] = {};
   SolveStats stats_;
 };

@@ -61,4 +61,39 @@ inline std::int64_t to_fixed(float x) {
   return static_cast<std::int64_t>(c * kScale);
 }
 
+/// The weighted sums of eq. 13, sum_k w_k du_{t,k} and sum_k w_k, in fixed
+/// point, one accumulator per worker: integer addition is exact, so merging
+/// the workers gives the same bits for any number of workers and any order.
+template <int W, int T>
+struct WeightedSums {
+  std::int64_t num[W][T][6] = {};
+  std::int64_t den[W][T] = {};
+
+  void clear() {
+    for (int w = 0; w < W; ++w)
+      for (int t = 0; t < T; ++t) {
+        den[w][t] = 0;
+        for (int j = 0; j < 6; ++j) num[w][t][j] = 0;
+      }
+  }
+
+  /// Worker w adds one block's float sums at step t (its lanes summed in order).
+  void add(int w, int t, float weight_sum, const float (&weighted_du)[6]) {
+    den[w][t] += to_fixed(weight_sum);
+    for (int j = 0; j < 6; ++j) num[w][t][j] += to_fixed(weighted_du[j]);
+  }
+
+  /// The update of step t, delta_j = sum w du / sum w over all workers [control
+  /// units]; zero if no sample had weight.
+  void delta(int t, float (&d)[6]) const {
+    std::int64_t total = 0;
+    for (int w = 0; w < W; ++w) total += den[w][t];
+    for (int j = 0; j < 6; ++j) {
+      std::int64_t n = 0;
+      for (int w = 0; w < W; ++w) n += num[w][t][j];
+      d[j] = total > 0 ? static_cast<float>(static_cast<double>(n) / static_cast<double>(total)) : 0.0f;
+    }
+  }
+};
+
 }  // namespace mppi_vs::mppi
