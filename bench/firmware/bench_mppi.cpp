@@ -9,11 +9,13 @@
 #include <benchmark/benchmark.h>
 
 #include <memory>
+#include <type_traits>
 
 #include "../../tests/firmware/mppi_reference.hpp"
 #include "mppi_vs/firmware/mppi/controller.hpp"
 #include "mppi_vs/firmware/mppi/ibvs_model.hpp"
 #include "mppi_vs/firmware/mppi/pbvs_model.hpp"
+#include "mppi_vs/model/afma6.hpp"
 #include "mppi_vs/model/interaction.hpp"
 #include "mppi_vs/platform/host/thread_pool.hpp"
 
@@ -40,6 +42,27 @@ mppi::IbvsModel make_model<mppi::IbvsModel>() {
   mppi::IbvsModel m;
   m.cam_hat = kCam;
   m.set_target(target());
+  return m;
+}
+// MPPI-IBVS with the joint-limit term on: the joints mid-range (no sample
+// reaches a limit, the common case), the map of the Afma6 there.
+struct IbvsJointTermModel : mppi::IbvsModel {};
+template <>
+IbvsJointTermModel make_model<IbvsJointTermModel>() {
+  IbvsJointTermModel m;
+  static_cast<mppi::IbvsModel&>(m) = make_model<mppi::IbvsModel>();
+  m.joint_limits = true;
+  const auto limits = afma6::JointLimits<double>::legacy();
+  const afma6::Joints<double> q = 0.5 * (limits.q_min + limits.q_max);
+  const Mat6<double> map = afma6::qdot_of_camera_twist(q);
+  float qf[6], mf[6][6];
+  for (int j = 0; j < 6; ++j) {
+    m.q_lo[j] = static_cast<float>(limits.q_min(j)) + 0.02f;
+    m.q_hi[j] = static_cast<float>(limits.q_max(j)) - 0.02f;
+    qf[j] = static_cast<float>(q(j));
+    for (int c = 0; c < 6; ++c) mf[j][c] = static_cast<float>(map(j, c));
+  }
+  m.set_joints(qf, mf);
   return m;
 }
 template <>
@@ -72,7 +95,7 @@ void BM_MppiStep(benchmark::State& state) {
   using Controller = mppi::MppiController<Model, K, T, 2>;
   auto c = std::make_unique<Controller>();
   mppi::MppiParams p;
-  p.lambda = std::is_same_v<Model, mppi::IbvsModel> ? 100.0f : 1e-3f;
+  p.lambda = std::is_base_of_v<mppi::IbvsModel, Model> ? 100.0f : 1e-3f;
   if (c->configure(p, make_model<Model>(), kCam) != Status::kOk) state.SkipWithError("configure");
   const auto f = task113_frame();
   c->reset(f);
@@ -141,6 +164,7 @@ void BM_ReferenceMppiIbvs(benchmark::State& state) {
       ->Unit(benchmark::kMillisecond)               \
       ->UseRealTime()
 MPPI_VS_SCHEME(mppi::IbvsModel);
+MPPI_VS_SCHEME(IbvsJointTermModel);
 MPPI_VS_SCHEME(mppi::Dvs3dModel);
 MPPI_VS_SCHEME(mppi::PbvsModel<mppi::PbvsVisibility::kNone>);
 MPPI_VS_SCHEME(mppi::PbvsModel<mppi::PbvsVisibility::kEq17>);

@@ -179,6 +179,10 @@ void add_mppi_handlers(std::map<std::string, Handler>& h) {
     o.spec.mppi.keep_nominal_sample = true;
     return std::string();
   };
+  h["--joint-limit-term"] = [](Args&, CliOptions& o) {
+    o.spec.mppi.joint_limit_term = true;
+    return std::string();
+  };
   h["--antithetic"] = [](Args&, CliOptions& o) {
     o.spec.mppi.antithetic = true;
     return std::string();

@@ -72,6 +72,10 @@ MPPI (defaults: the paper's Table I):
                       say), or not
   --keep-nominal      keep one noise-free sample
   --antithetic        draw the samples in antithetic pairs (du, -du)
+  --joint-limit-term  MPPI-IBVS: add 1e7 per step to a sample whose predicted
+                      joints leave the Afma6 limits less 0.02 m / rad (joints
+                      predicted by the twist-to-joint-rate map at the measured
+                      joints; off by default, not in the paper's tests)
   --threads N         worker threads for the samples, 1..4 (default 1); the
                       result is bit-identical for any N
 

@@ -65,7 +65,7 @@ std::pair<test::ReferenceMppi::Dynamics, test::ReferenceMppi::Cost> reference_ib
 }
 
 Eigen::VectorXd ibvs_state(const FeatureFrame<float>& f) {
-  Eigen::VectorXd x(12);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(IbvsModel::kStateDim);  // the joints stay 0: no joint term
   for (int i = 0; i < kNumPoints; ++i) {
     x(2 * i) = f.uv[static_cast<std::size_t>(i)](0);
     x(2 * i + 1) = f.uv[static_cast<std::size_t>(i)](1);
@@ -273,7 +273,7 @@ TEST(MppiCore, ControlBoundsHoldOnEveryComponent) {
   p.sigma2 = Vec6<float>::Constant(4.0f);  // wild exploration, pushing every bound
   MppiCore<IbvsModel, kK, kT> core;
   ASSERT_EQ(core.configure(p, ibvs_model(InteractionCase::kCurrent)), Status::kOk);
-  float x0[12];
+  float x0[IbvsModel::kStateDim] = {};
   const Eigen::VectorXd x = ibvs_state(test::frame_at(kStart));
   for (int i = 0; i < 12; ++i) x0[i] = static_cast<float>(x(i));
   bool reached = false;
@@ -313,7 +313,7 @@ TEST(MppiCore, InvalidParametersAreRejectedEachWithItsStatus) {
 
 TEST(MppiCore, BadStateOrUnconfiguredGivesZero) {
   MppiCore<IbvsModel, kK, kT> core;
-  float x0[12] = {};
+  float x0[IbvsModel::kStateDim] = {};
   Vec6<float> u = Vec6<float>::Constant(1.0f);
   EXPECT_EQ(core.solve(x0, u), Status::kInvalidParameter);
   EXPECT_EQ(u.norm(), 0.0f);
@@ -337,7 +337,7 @@ TEST(MppiCore, TooManyWorkersIsAStatus) {
   MppiCore<IbvsModel, kK, kT, 2> core;
   ASSERT_EQ(core.configure(MppiParams{}, ibvs_model(InteractionCase::kCurrent)), Status::kOk);
   platform::ThreadPool pool(3);
-  float x0[12];
+  float x0[IbvsModel::kStateDim] = {};
   const Eigen::VectorXd x = ibvs_state(test::frame_at(kStart));
   for (int i = 0; i < 12; ++i) x0[i] = static_cast<float>(x(i));
   Vec6<float> u;

@@ -71,6 +71,29 @@ TEST(Afma6, JacobianMatchesFiniteDifferenceOfFk) {
   }
 }
 
+// The twist-to-joint-rate map against the forward kinematics: moving the
+// joints by map * v * h moves the camera as the twist v does, fMc exp(v h).
+TEST(Afma6, JointRateMapMovesTheCameraByTheTwist) {
+  std::mt19937 gen(23);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const double h = 1e-6;
+  int checked = 0;
+  for (int i = 0; i < 200; ++i) {
+    const Joints<double> q = random_joints(gen, 0.01);
+    if (std::abs(q(4) - kPi<double> / 2) < 0.2) continue;  // away from the wrist singularity
+    Vec6<double> v;
+    for (int j = 0; j < 6; ++j) v(j) = unit(gen);
+    const Joints<double> qdot = afma6::qdot_of_camera_twist(q) * v;
+    const Pose<double> moved = afma6::fMc<double>(q + qdot * h);
+    const Pose<double> expected = afma6::fMc<double>(q) * se3_exp(v, h);
+    const Pose<double> diff = expected.inverse() * moved;
+    EXPECT_LT(diff.t.norm() / h, 1e-5) << "pose " << i;
+    EXPECT_LT(thetau_from_rotation(diff.R).norm() / h, 1e-5) << "pose " << i;
+    ++checked;
+  }
+  EXPECT_GT(checked, 150);
+}
+
 TEST(Afma6, PaperTasksAreReachableWithBothLimitSets) {
   const double tasks[5][6] = {{0.44, -0.23, -1.35, 10.95, -20.48, -50.15},
                               {0.115, -0.197, -1.311, 1.67, -19.58, -109.34},

@@ -63,3 +63,23 @@ TEST(MppiPaper, ZmaxLetsIbvsConvergeOnThe155DegRotationWhereClassicalStops) {
   EXPECT_TRUE(r.success) << r.failure;
   EXPECT_EQ(r.joint_limit_stop_steps, 0);
 }
+
+// Task #15 at the paper's parameters: plain MPPI-IBVS drives q1 onto its
+// limit within 3 s (and stays there); with the joint-limit term (not in the
+// paper's tests; its Sec. IV-C proposes it) the robot stays off every limit
+// and the feature error falls from 381 px to a few pixels in 20 s (measured
+// 6.1 px; reaching 0.6 px takes 67.5 s, mppi_vs_sim --joint-limit-term).
+TEST(MppiPaper, JointLimitTermKeepsIbvsOffTheLimitsOnTask15) {
+  const Pose<double> task15 = pose_from_paper(0.74, 0.29, -1.13, 38.69, -11.09, -95.65);
+  TaskSpec plain = paper_mppi(Scheme::kMppiIbvs, task15, 5.0);
+  plain.early_stop = false;
+  const auto p = run_task(plain);
+  EXPECT_GT(p.joint_limit_stop_steps, 0);
+
+  TaskSpec t = paper_mppi(Scheme::kMppiIbvs, task15, 20.0);
+  t.mppi.joint_limit_term = true;
+  const auto r = run_task(t);
+  EXPECT_EQ(r.joint_limit_stop_steps, 0);
+  EXPECT_FALSE(r.p_out);
+  EXPECT_LT(r.final_feature_error, 15.0);
+}

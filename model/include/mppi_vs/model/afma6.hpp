@@ -3,6 +3,7 @@
 // revolute [rad]. Frames: f the robot base, e the end effector, c the camera.
 #pragma once
 
+#include "mppi_vs/model/pinv.hpp"
 #include "mppi_vs/model/pose.hpp"
 
 namespace mppi_vs::afma6 {
@@ -139,6 +140,16 @@ inline Mat6<T> eVc(const Pose<T>& e_M_c) {
   V.template topRightCorner<3, 3>() = skew(e_M_c.t) * e_M_c.R;
   V.template bottomRightCorner<3, 3>() = e_M_c.R;
   return V;
+}
+
+/// The joint rates of a camera twist at q, q_dot = pinv(eJe(q)) eVc v_c (the
+/// simulator's map before its saturation): column j is q_dot [m/s, rad/s]
+/// for a unit v_c component j (camera frame, m/s then rad/s).
+template <class T>
+inline Mat6<T> qdot_of_camera_twist(const Joints<T>& q) {
+  Mat6<T> J_pinv;
+  pseudo_inverse<T, 6, 6>(eJe(q), J_pinv, T(1e-6));
+  return J_pinv * eVc(eMc<T>());
 }
 
 /// Result of the inverse kinematics.

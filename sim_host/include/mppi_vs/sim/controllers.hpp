@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "mppi_vs/model/afma6.hpp"
 #include "mppi_vs/sim/episode.hpp"
 
 namespace mppi_vs::sim {
@@ -15,6 +16,8 @@ struct HostController {
   virtual Status reset(const FeatureFrame<float>& f) = 0;
   virtual Status step(const FeatureFrame<float>& f, Vec6<float>& v, const Deadline& deadline) = 0;
   virtual void observe_applied_twist(const Vec6<float>& v) = 0;
+  /// The robot's joints this period [m, rad]; used by MPPI-IBVS's joint-limit term.
+  virtual void observe_joints(const afma6::Joints<double>& /*q*/) {}
   /// MPPI only: effective sample size of the last step (0 otherwise).
   virtual double effective_samples() const { return 0.0; }
 };

@@ -40,6 +40,10 @@ struct MppiSpec {
   mppi::Weighting weighting = mppi::Weighting::kWholeTrajectory;
   bool keep_nominal_sample = false;
   bool antithetic = false;
+  /// MPPI-IBVS only: the joint-limit term (ibvs_model.hpp), with this margin
+  /// inside the robot's limits [m for q0..q2, rad for q3..q5].
+  bool joint_limit_term = false;
+  double joint_margin = 0.02;
   mppi::Smoothing smoothing = mppi::Smoothing::kSavitzkyGolay9;  ///< default: smoothed (smoothing.hpp)
   std::uint64_t seed = 1;
   int threads = 1;

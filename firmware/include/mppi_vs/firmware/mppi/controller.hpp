@@ -62,6 +62,16 @@ class MppiController {
     if (initialized_) depth_.propagate(v_applied, last_uv_, cam_hat_, core_.params().dt);
   }
 
+  /// For a model with a joint term (IbvsModel): the joints q [m, rad]
+  /// measured this period and q_dot = map v_c there (afma6::qdot_of_camera_twist),
+  /// before step(). A non-finite q is refused by the core's input check; a
+  /// non-finite map entry only disables the term (NaN compares false). A
+  /// template so that explicit instantiations for other models skip it.
+  template <class M = Model>
+  void observe_joints(const float (&q)[6], const float (&map)[6][6]) {
+    core_.mutable_model().set_joints(q, map);
+  }
+
   const Core& core() const { return core_; }
   const DepthEstimator<float>& depth() const { return depth_; }
 

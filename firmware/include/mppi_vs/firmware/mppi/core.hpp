@@ -109,6 +109,8 @@ class MppiCore {
   const SolveStats& stats() const { return stats_; }
   const MppiParams& params() const { return params_; }
   const Model& model() const { return model_; }
+  /// For per-period model inputs (the measured joints of IbvsModel's joint term).
+  Model& mutable_model() { return model_; }
   /// The nominal control u_t [m/s, rad/s] (after the last shift).
   float control(int t, int j) const { return u_[t][j]; }
   std::uint64_t step_count() const { return step_; }

@@ -3,7 +3,12 @@
 // point model (eq. 3), and the running cost q = q1 + q2:
 //   q1 = Q |s - s*|^2 [px^2], q2 = 1e7 C1 (a point outside the image or
 //   behind the camera) + 1e5 C2 (a depth beyond Z_max).
-// State per lane: u_i, v_i [px] at 2i, 2i+1 and Z_i [m] at 8 + i.
+// Optional (off by default, not in the paper's tests; its Sec. IV-C proposes
+// it): a joint-limit term, 1e7 per step with a joint beyond its limits less
+// a margin, the joints predicted by q_dot = M v_c with M = pinv(eJe) eVc
+// linearized at the joints measured this period.
+// State per lane: u_i, v_i [px] at 2i, 2i+1, Z_i [m] at 8 + i, the joints
+// q_j [m, rad] at 12 + j.
 #pragma once
 
 #include <limits>
@@ -13,7 +18,8 @@
 namespace mppi_vs::mppi {
 
 struct IbvsModel {
-  static constexpr int kStateDim = 3 * kNumPoints;
+  static constexpr int kJoint0 = 3 * kNumPoints;  ///< index of q_0 in the state
+  static constexpr int kStateDim = kJoint0 + 6;
 
   InteractionCase l_case = InteractionCase::kCurrent;
   float q_weight = 2.5f;   ///< Q = q_weight I8 [1/px^2]
@@ -25,6 +31,20 @@ struct IbvsModel {
   float s_star[2 * kNumPoints] = {};     ///< desired pixels
   float z_star[kNumPoints] = {};         ///< desired depths [m]
   float l_star[2 * kNumPoints][6] = {};  ///< L(s*, Z*) for CASE #2 and #3
+  bool joint_limits = false;             ///< the joint-limit term
+  float joint_limit_cost = 1e7f;
+  float q_lo[6] = {}, q_hi[6] = {};  ///< joint bounds of the term (limits less the margin) [m, rad]
+  float q_now[6] = {};               ///< joints measured this period [m, rad]
+  float qdot_map[6][6] = {};         ///< q_dot = qdot_map v_c [m/s, rad/s] near q_now
+
+  /// The joints measured this period and the twist-to-joint-rate map there
+  /// (afma6::qdot_of_camera_twist); used by the joint-limit term only.
+  void set_joints(const float (&q)[6], const float (&map)[6][6]) {
+    for (int j = 0; j < 6; ++j) {
+      q_now[j] = q[j];
+      for (int c = 0; c < 6; ++c) qdot_map[j][c] = map[j][c];
+    }
+  }
 
   /// Takes s*, Z* from the target and precomputes the constant L(s*, Z*).
   void set_target(const VisualTarget<float>& target) {
@@ -46,6 +66,7 @@ struct IbvsModel {
       x[2 * i + 1] = f.uv[i](1);
       x[2 * kNumPoints + i] = Z[i];
     }
+    for (int j = 0; j < 6; ++j) x[kJoint0 + j] = q_now[j];
   }
 
   template <int L>
@@ -57,6 +78,13 @@ struct IbvsModel {
       case InteractionCase::kDesired: step_case<InteractionCase::kDesired, L>(x, v, dt); break;
       default: step_case<InteractionCase::kMean, L>(x, v, dt); break;
     }
+    if (!joint_limits) return;
+    for (int j = 0; j < 6; ++j)
+      for (int l = 0; l < L; ++l) {
+        float rate = 0.0f;
+        for (int c = 0; c < 6; ++c) rate += qdot_map[j][c] * v[c][l];
+        x[kJoint0 + j][l] += rate * dt;
+      }
   }
 
   template <int L>
@@ -79,6 +107,14 @@ struct IbvsModel {
     const float c1 = visibility ? visibility_cost : 0.0f;
     for (int l = 0; l < L; ++l)
       q[l] = q_weight * sq[l] + (out[l] > 0.0f ? c1 : 0.0f) + (deep[l] > 0.0f ? z_max_cost : 0.0f);
+    if (!joint_limits) return;
+    alignas(64) float beyond[L] = {};
+    for (int j = 0; j < 6; ++j)
+      for (int l = 0; l < L; ++l) {
+        const float qj = x[kJoint0 + j][l];
+        beyond[l] = (qj < q_lo[j]) | (qj > q_hi[j]) ? 1.0f : beyond[l];
+      }
+    for (int l = 0; l < L; ++l) q[l] += beyond[l] > 0.0f ? joint_limit_cost : 0.0f;
   }
 
  private:
