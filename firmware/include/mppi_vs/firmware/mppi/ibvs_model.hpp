@@ -112,7 +112,7 @@ struct IbvsModel {
     for (int j = 0; j < 6; ++j)
       for (int l = 0; l < L; ++l) {
         const float qj = x[kJoint0 + j][l];
-        beyond[l] = (qj < q_lo[j]) | (qj > q_hi[j]) ? 1.0f : beyond[l];
+        beyond[l] = ((qj < q_lo[j]) | (qj > q_hi[j])) ? 1.0f : beyond[l];
       }
     for (int l = 0; l < L; ++l) q[l] += beyond[l] > 0.0f ? joint_limit_cost : 0.0f;
   }
