@@ -54,15 +54,8 @@ IbvsJointTermModel make_model<IbvsJointTermModel>() {
   m.joint_limits = true;
   const auto limits = afma6::JointLimits<double>::legacy();
   const afma6::Joints<double> q = 0.5 * (limits.q_min + limits.q_max);
-  const Mat6<double> map = afma6::qdot_of_camera_twist(q);
-  float qf[6], mf[6][6];
-  for (int j = 0; j < 6; ++j) {
-    m.q_lo[j] = static_cast<float>(limits.q_min(j)) + 0.02f;
-    m.q_hi[j] = static_cast<float>(limits.q_max(j)) - 0.02f;
-    qf[j] = static_cast<float>(q(j));
-    for (int c = 0; c < 6; ++c) mf[j][c] = static_cast<float>(map(j, c));
-  }
-  m.set_joints(qf, mf);
+  m.set_joint_bounds(limits, 0.02);
+  m.set_joints(q.cast<float>(), afma6::qdot_of_camera_twist(q).cast<float>());
   return m;
 }
 template <>

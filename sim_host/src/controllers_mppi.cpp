@@ -23,17 +23,9 @@ struct MppiHostController final : HostController {
     return law.step(f, v, pool, d);
   }
   void observe_applied_twist(const Vec6<float>& v) override { law.observe_applied_twist(v); }
-  void observe_joints(const afma6::Joints<double>& q) override {
-    if constexpr (std::is_same_v<Model, mppi::IbvsModel>) {
-      if (!law.core().model().joint_limits) return;
-      const Mat6<double> map = afma6::qdot_of_camera_twist<double>(q);
-      float qf[6], mf[6][6];
-      for (int j = 0; j < 6; ++j) {
-        qf[j] = static_cast<float>(q(j));
-        for (int c = 0; c < 6; ++c) mf[j][c] = static_cast<float>(map(j, c));
-      }
-      law.observe_joints(qf, mf);
-    }
+  Status observe_joints(const afma6::Joints<double>& q) override {
+    if constexpr (std::is_same_v<Model, mppi::IbvsModel>) return law.observe_joints(q);
+    return Status::kOk;
   }
   double effective_samples() const override { return static_cast<double>(law.core().stats().effective_samples); }
 };
@@ -104,10 +96,7 @@ std::unique_ptr<HostController> make_mppi_controller(const TaskSpec& spec, const
       m.cam_hat = cam_hat;
       m.z_max = static_cast<float>(spec.mppi.z_max);
       m.joint_limits = spec.mppi.joint_limit_term;
-      for (int j = 0; j < 6; ++j) {
-        m.q_lo[j] = static_cast<float>(spec.robot.limits.q_min(j) + spec.mppi.joint_margin);
-        m.q_hi[j] = static_cast<float>(spec.robot.limits.q_max(j) - spec.mppi.joint_margin);
-      }
+      m.set_joint_bounds(spec.robot.limits, spec.mppi.joint_margin);
       m.set_target(target);
       return build_for_size(spec, m, cam_hat, error);
     }

@@ -186,10 +186,10 @@ std::optional<EpisodeResult> run_episode(const TaskSpec& spec, std::vector<Traje
     frame.stamp_ns = static_cast<std::uint64_t>(k) * period_ns;  // captured now, on the loop's clock
     if (const auto delivered = faults.pass(frame, k * spec.dt)) w.sensor.post(*delivered);
     w.clock.start_period(static_cast<std::uint64_t>(k) * period_ns);
-    w.controller->observe_joints(w.robot.joints());  // the encoders, read with the frame
+    const Status joints = w.controller->observe_joints(w.robot.joints());  // the encoders, read with the frame
     const LoopTick<float> tick = loop.tick();
     const Vec6<double> v_c = tick.command.cast<double>();
-    note_command(v_c, tick.status, r);
+    note_command(v_c, joints != Status::kOk ? joints : tick.status, r);
     const RobotStepReport rep = w.robot.step(v_c, spec.dt);
     w.actuator.report_applied(w.robot.applied_camera_twist().cast<float>());
     r.joint_limit_stop_steps += rep.joint_limit_stop;

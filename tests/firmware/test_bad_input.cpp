@@ -12,6 +12,7 @@
 #include "mppi_vs/firmware/control_loop.hpp"
 #include "mppi_vs/firmware/mppi/controller.hpp"
 #include "mppi_vs/firmware/mppi/ibvs_model.hpp"
+#include "mppi_vs/model/afma6.hpp"
 #include "mppi_vs/platform/ports.hpp"
 #include "test_support.hpp"
 
@@ -167,6 +168,35 @@ TEST(BadInput, EveryParameterCaseHasItsStatusAndAZeroCommand) {
     // Good parameters: the same rig starts servoing.
     ASSERT_EQ(rig.controller.configure(bounded_params(), model(), CameraIntrinsics<float>::paper()), Status::kOk);
     EXPECT_EQ(rig.tick_with(rig.good_frame()).status, Status::kOk) << c.name;
+  }
+}
+
+// The joint-limit term's input (MppiController::observe_joints): a non-finite
+// joint reading gets its status and a zero command on the next period; the
+// controller recovers with the next good reading; with the term off the
+// joints are not read at all.
+TEST(BadInput, NonFiniteJointsGiveTheirStatusAndAZeroCommandWhenTheJointTermIsOn) {
+  const auto limits = afma6::JointLimits<double>::legacy();
+  const afma6::Joints<double> q_mid = 0.5 * (limits.q_min + limits.q_max);
+  afma6::Joints<double> q_bad = q_mid;
+  q_bad(3) = std::numeric_limits<double>::quiet_NaN();
+  for (const bool on : {true, false}) {
+    Rig rig;
+    IbvsModel m = model();
+    m.joint_limits = on;
+    m.set_joint_bounds(limits, 0.02);
+    ASSERT_EQ(rig.controller.configure(bounded_params(), m, CameraIntrinsics<float>::paper()), Status::kOk);
+    ASSERT_EQ(rig.controller.observe_joints(q_mid), Status::kOk);
+    ASSERT_EQ(rig.tick_with(rig.good_frame()).status, Status::kOk) << on;
+    ASSERT_GT(rig.actuator.last().norm(), 0.0f) << on;
+    EXPECT_EQ(rig.controller.observe_joints(q_bad), on ? Status::kNonFiniteInput : Status::kOk);
+    const LoopTick<float> tick = rig.tick_with(rig.good_frame());
+    EXPECT_EQ(tick.status, on ? Status::kNonFiniteInput : Status::kOk) << on;
+    EXPECT_EQ(rig.actuator.last().norm() == 0.0f, on) << on;
+    EXPECT_EQ(rig.controller.observe_joints(q_mid), Status::kOk);
+    const LoopTick<float> back = rig.tick_with(rig.good_frame());
+    EXPECT_EQ(back.status, Status::kOk) << on;
+    EXPECT_GT(back.command.norm(), 0.0f) << on;
   }
 }
 

@@ -19,17 +19,13 @@ IbvsModel model_with_joints(bool on) {
   m.cam_hat = CameraIntrinsics<float>::paper();
   m.set_target(make_target(paper_desired_pose_1<float>(), paper_object_points<float>(), m.cam_hat));
   m.joint_limits = on;
-  const auto limits = afma6::JointLimits<float>::legacy();
-  float q[6], map[6][6] = {};
-  for (int j = 0; j < 6; ++j) {
-    m.q_lo[j] = limits.q_min(j) + 0.02f;
-    m.q_hi[j] = limits.q_max(j) - 0.02f;
-    q[j] = 0.5f * (m.q_lo[j] + m.q_hi[j]);
-    map[j][j] = 1.0f;  // a map with a known answer: q_dot = v
-  }
-  map[0][5] = 0.5f;  // and one coupling term
-  q[0] = m.q_hi[0] - 0.001f;
-  q[4] = m.q_lo[4] + 0.001f;
+  m.set_joint_bounds(afma6::JointLimits<float>::legacy(), 0.02f);
+  Vec6<float> q;
+  Mat6<float> map = Mat6<float>::Identity();  // a map with a known answer: q_dot = v
+  map(0, 5) = 0.5f;                           // and one coupling term
+  for (int j = 0; j < 6; ++j) q(j) = 0.5f * (m.q_lo[j] + m.q_hi[j]);
+  q(0) = m.q_hi[0] - 0.001f;
+  q(4) = m.q_lo[4] + 0.001f;
   m.set_joints(q, map);
   return m;
 }

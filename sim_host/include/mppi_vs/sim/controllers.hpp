@@ -16,8 +16,9 @@ struct HostController {
   virtual Status reset(const FeatureFrame<float>& f) = 0;
   virtual Status step(const FeatureFrame<float>& f, Vec6<float>& v, const Deadline& deadline) = 0;
   virtual void observe_applied_twist(const Vec6<float>& v) = 0;
-  /// The robot's joints this period [m, rad]; used by MPPI-IBVS's joint-limit term.
-  virtual void observe_joints(const afma6::Joints<double>& /*q*/) {}
+  /// The robot's joints this period [m, rad]; used by MPPI-IBVS's joint-limit
+  /// term (kNonFiniteInput for a non-finite q there), kOk for the others.
+  virtual Status observe_joints(const afma6::Joints<double>& /*q*/) { return Status::kOk; }
   /// MPPI only: effective sample size of the last step (0 otherwise).
   virtual double effective_samples() const { return 0.0; }
 };

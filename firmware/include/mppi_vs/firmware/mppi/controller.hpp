@@ -3,9 +3,12 @@
 // first frame, step per frame, observe_applied_twist from odometry).
 #pragma once
 
+#include <limits>
+
 #include "mppi_vs/firmware/depth_estimator.hpp"
 #include "mppi_vs/firmware/feature_frame.hpp"
 #include "mppi_vs/firmware/mppi/core.hpp"
+#include "mppi_vs/model/afma6.hpp"
 
 namespace mppi_vs::mppi {
 
@@ -62,14 +65,23 @@ class MppiController {
     if (initialized_) depth_.propagate(v_applied, last_uv_, cam_hat_, core_.params().dt);
   }
 
-  /// For a model with a joint term (IbvsModel): the joints q [m, rad]
-  /// measured this period and q_dot = map v_c there (afma6::qdot_of_camera_twist),
-  /// before step(). A non-finite q is refused by the core's input check; a
-  /// non-finite map entry only disables the term (NaN compares false). A
-  /// template so that explicit instantiations for other models skip it.
+  /// For a model with a joint term (IbvsModel): the joints q [m, rad] read
+  /// this period (the encoders), before step(). Computes the twist-to-joint-
+  /// rate map q_dot = pinv(eJe(q)) eVc v_c there in double (the Cortex-M7's
+  /// FPU has double) and hands q and the map, rounded to float, to the model.
+  /// kOk and nothing done when the term is off. kNonFiniteInput for a
+  /// non-finite q: the model then holds a NaN joint, so the next step() is
+  /// refused by the core's input check (zero velocity) until a good q comes.
+  /// A template so that explicit instantiations for other models skip it.
   template <class M = Model>
-  void observe_joints(const float (&q)[6], const float (&map)[6][6]) {
-    core_.mutable_model().set_joints(q, map);
+  Status observe_joints(const afma6::Joints<double>& q) {
+    if (!core_.model().joint_limits) return Status::kOk;
+    if (!q.allFinite()) {
+      core_.set_model_joints(Vec6<float>::Constant(std::numeric_limits<float>::quiet_NaN()), Mat6<float>::Zero());
+      return Status::kNonFiniteInput;
+    }
+    core_.set_model_joints(q.cast<float>(), afma6::qdot_of_camera_twist<double>(q).cast<float>());
+    return Status::kOk;
   }
 
   const Core& core() const { return core_; }

@@ -109,8 +109,11 @@ class MppiCore {
   const SolveStats& stats() const { return stats_; }
   const MppiParams& params() const { return params_; }
   const Model& model() const { return model_; }
-  /// For per-period model inputs (the measured joints of IbvsModel's joint term).
-  Model& mutable_model() { return model_; }
+  /// The model's per-period joint input (IbvsModel::set_joints; other models never instantiate it).
+  template <class M = Model>
+  void set_model_joints(const Vec6<float>& q, const Mat6<float>& qdot_map) {
+    model_.set_joints(q, qdot_map);
+  }
   /// The nominal control u_t [m/s, rad/s] (after the last shift).
   float control(int t, int j) const { return u_[t][j]; }
   std::uint64_t step_count() const { return step_; }

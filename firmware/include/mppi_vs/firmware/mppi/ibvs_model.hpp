@@ -14,6 +14,7 @@
 #include <limits>
 
 #include "mppi_vs/firmware/classical.hpp"
+#include "mppi_vs/model/afma6.hpp"
 
 namespace mppi_vs::mppi {
 
@@ -37,12 +38,23 @@ struct IbvsModel {
   float q_now[6] = {};               ///< joints measured this period [m, rad]
   float qdot_map[6][6] = {};         ///< q_dot = qdot_map v_c [m/s, rad/s] near q_now
 
-  /// The joints measured this period and the twist-to-joint-rate map there
-  /// (afma6::qdot_of_camera_twist); used by the joint-limit term only.
-  void set_joints(const float (&q)[6], const float (&map)[6][6]) {
+  /// The joint term's bounds: the limits less margin on each side [m, rad],
+  /// computed in T and rounded once to float.
+  template <class T>
+  void set_joint_bounds(const afma6::JointLimits<T>& limits, T margin) {
     for (int j = 0; j < 6; ++j) {
-      q_now[j] = q[j];
-      for (int c = 0; c < 6; ++c) qdot_map[j][c] = map[j][c];
+      q_lo[j] = static_cast<float>(limits.q_min(j) + margin);
+      q_hi[j] = static_cast<float>(limits.q_max(j) - margin);
+    }
+  }
+
+  /// The joints q measured this period [m, rad] and the twist-to-joint-rate
+  /// map there, q_dot = map v_c (afma6::qdot_of_camera_twist); used by the
+  /// joint-limit term only.
+  void set_joints(const Vec6<float>& q, const Mat6<float>& map) {
+    for (int j = 0; j < 6; ++j) {
+      q_now[j] = q(j);
+      for (int c = 0; c < 6; ++c) qdot_map[j][c] = map(j, c);
     }
   }
 
