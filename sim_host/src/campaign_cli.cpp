@@ -25,7 +25,8 @@ Data (defaults: the committed files under sim_host/data/campaign/):
   --tests SET         test ids, e.g. all (default), 1-5,8, 26
   --poses SET         pose ids, e.g. all (default), 1-10, 113
   --extra "FLAGS"     mppi_vs_sim flags applied after every test's own, e.g.
-                      "--samples 32 --horizon 20 --duration 2" (smoke runs)
+                      "--samples 32 --horizon 20 --duration 2" (smoke runs);
+                      recorded in each JSON line ("extra") and the report
                       An episode's seed (MPPI streams, sensor noise) is
                       1000 x the test's --seed (default 1) + the pose id.
 
@@ -106,6 +107,9 @@ std::string apply(const std::string& flag, const char* value, CampaignOptions& o
     opt.test_set = v;
   else if (flag == "--poses")
     opt.pose_set = v;
+  else if (flag == "--extra" &&
+           std::any_of(v.begin(), v.end(), [](char c) { return c == '"' || c == '\\' || c < ' '; }))
+    return "--extra flags may not hold '\"', '\\' or control characters (they go into the JSON lines as they are)";
   else if (flag == "--extra")
     opt.extra_args = v;
   else if (flag == "--out")

@@ -82,7 +82,7 @@ struct Run {
       std::fprintf(stderr, "\nmppi_vs_campaign: test %d pose %d: %s\n", key.test, key.pose, err.c_str());
     } else {
       successes += result->success;
-      *out << to_json_line(make_record(key, spec, *result, wall)) << "\n" << std::flush;
+      *out << to_json_line(make_record(key, spec, *result, wall, opt.extra_args)) << "\n" << std::flush;
     }
     progress();
   }
@@ -92,17 +92,25 @@ struct Run {
   }
 };
 
-// The episodes of the plan not yet in the output file (resume).
-std::vector<EpisodeKey> remaining(const std::vector<EpisodeKey>& plan, const std::string& out_path) {
+// The episodes of the plan not yet in the output file (resume). False with
+// the reason in err if the file cannot be read back or holds episodes run
+// with other --extra flags (appending would mix two variants in one test).
+bool remaining(const std::vector<EpisodeKey>& plan, const std::string& out_path, const std::string& extra,
+               std::vector<EpisodeKey>& todo, std::string& err) {
   std::vector<EpisodeRecord> have;
-  std::string err;
   std::set<EpisodeKey> done;
-  if (!out_path.empty() && std::ifstream(out_path) && read_records({out_path}, have, err))
-    for (const EpisodeRecord& r : have) done.insert(r.key);
-  std::vector<EpisodeKey> todo;
+  if (!out_path.empty() && std::ifstream(out_path)) {
+    if (!read_records({out_path}, have, err)) return false;
+    for (const EpisodeRecord& r : have) {
+      if (r.extra != extra)
+        return err = out_path + " holds episodes run with --extra \"" + r.extra + "\", not \"" + extra + "\"", false;
+      done.insert(r.key);
+    }
+  }
+  todo.clear();
   for (const EpisodeKey& k : plan)
     if (!done.count(k)) todo.push_back(k);
-  return todo;
+  return true;
 }
 
 int write_report(const CampaignOptions& opt, const std::vector<CampaignTest>& tests, size_t n_poses,
@@ -125,7 +133,10 @@ int write_report(const CampaignOptions& opt, const std::vector<CampaignTest>& te
 int run_campaign(const CampaignOptions& opt, const std::vector<CampaignTest>& tests,
                  const std::vector<CampaignPose>& poses) {
   Run run(opt, tests, poses);
-  run.todo = remaining(plan_episodes(opt.test_ids, opt.pose_ids, opt.shard_index, opt.shard_count), opt.out_path);
+  std::string err;
+  if (!remaining(plan_episodes(opt.test_ids, opt.pose_ids, opt.shard_index, opt.shard_count), opt.out_path,
+                 opt.extra_args, run.todo, err))
+    return std::fprintf(stderr, "mppi_vs_campaign: %s\n", err.c_str()), 1;
   std::ofstream file;
   if (!opt.out_path.empty()) {
     file.open(opt.out_path, std::ios::app);

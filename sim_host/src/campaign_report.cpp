@@ -73,7 +73,8 @@ const char* tf(bool b) { return b ? "true" : "false"; }
 
 }  // namespace
 
-EpisodeRecord make_record(const EpisodeKey& key, const TaskSpec& spec, const EpisodeResult& r, double wall_s) {
+EpisodeRecord make_record(const EpisodeKey& key, const TaskSpec& spec, const EpisodeResult& r, double wall_s,
+                          const std::string& extra) {
   EpisodeRecord e;
   e.key = key;
   e.scheme = scheme_name(spec.scheme);
@@ -93,6 +94,7 @@ EpisodeRecord make_record(const EpisodeKey& key, const TaskSpec& spec, const Epi
   e.max_abs_w = r.max_abs_w;
   e.faulted_steps = r.faulted_steps;
   e.wall_s = wall_s;
+  e.extra = extra;
   return e;
 }
 
@@ -107,11 +109,15 @@ std::string to_json_line(const EpisodeRecord& r) {
   s += ",\"steps\":" + std::to_string(r.steps) + ",\"stopped_early\":" + tf(r.stopped_early);
   s += ",\"commands_finite\":" + std::string(tf(r.commands_finite)) + ",\"max_abs_v\":" + num(r.max_abs_v) +
        ",\"max_abs_w\":" + num(r.max_abs_w) + ",\"faulted_steps\":" + std::to_string(r.faulted_steps);
+  // Only when set, so that the paper-parameter lines keep their bytes; the
+  // flags hold no '"' or '\\' (the command line refuses them).
+  if (!r.extra.empty()) s += ",\"extra\":\"" + r.extra + "\"";
   s += ",\"wall_s\":" + num(r.wall_s, "%.3f") + "}";
   return s;
 }
 
 bool parse_json_line(const std::string& line, EpisodeRecord& r) {
+  r = EpisodeRecord{};  // the optional fields default when absent
   const auto scheme = quoted_field(line, "scheme"), failure = quoted_field(line, "failure");
   const auto conv = field(line, "convergence_time_s");
   if (!scheme || !failure || !conv || !parse_scheme(*scheme)) return false;
@@ -126,7 +132,13 @@ bool parse_json_line(const std::string& line, EpisodeRecord& r) {
   } else {
     return false;
   }
-  // Fields added with the fault runs (issue 7): optional, for older files.
+  // Optional fields, for older files: the --extra flags (absent: none), and
+  // those added with the fault runs (issue 7).
+  if (field(line, "extra")) {
+    const auto extra = quoted_field(line, "extra");
+    if (!extra || extra->empty()) return false;
+    r.extra = *extra;
+  }
   if (field(line, "commands_finite") &&
       !(get_bool(line, "commands_finite", r.commands_finite) && get_double(line, "max_abs_v", r.max_abs_v) &&
         get_double(line, "max_abs_w", r.max_abs_w) && get_int(line, "faulted_steps", r.faulted_steps)))
@@ -141,6 +153,7 @@ bool parse_json_line(const std::string& line, EpisodeRecord& r) {
 
 bool read_records(const std::vector<std::string>& paths, std::vector<EpisodeRecord>& out, std::string& err) {
   std::map<EpisodeKey, EpisodeRecord> by_key;
+  std::map<int, std::string> extra_of_test;
   for (const std::string& path : paths) {
     std::ifstream f(path);
     if (!f) return err = "cannot read " + path, false;
@@ -150,6 +163,12 @@ bool read_records(const std::vector<std::string>& paths, std::vector<EpisodeReco
       if (line.empty()) continue;
       EpisodeRecord r;
       if (!parse_json_line(line, r)) return err = path + ":" + std::to_string(n) + ": not an episode record", false;
+      const auto flags = extra_of_test.emplace(r.key.test, r.extra).first;
+      if (flags->second != r.extra)
+        return err = path + ":" + std::to_string(n) + ": test " + std::to_string(r.key.test) +
+                     " mixes episodes run with different --extra flags (\"" + flags->second + "\", \"" + r.extra +
+                     "\")",
+               false;
       by_key.emplace(r.key, r);
     }
   }

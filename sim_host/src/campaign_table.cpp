@@ -90,6 +90,16 @@ std::string scheme_rows(const std::map<std::string, Tally>& by_scheme) {
   return s;
 }
 
+// The tests that ran with --extra flags: variants, not the rows' own settings.
+std::string extra_flags_note(const std::vector<EpisodeRecord>& records) {
+  std::map<int, std::string> extra;  // read_records keeps one set of flags per test
+  for (const EpisodeRecord& r : records)
+    if (!r.extra.empty()) extra[r.key.test] = r.extra;
+  std::string s;
+  for (const auto& [test, flags] : extra) s += "- Test " + std::to_string(test) + ": `" + flags + "`\n";
+  return s.empty() ? s : "\nRun with extra mppi_vs_sim flags after the test's own (a variant of the row):\n\n" + s;
+}
+
 }  // namespace
 
 std::string campaign_report(const std::vector<CampaignTest>& tests, std::vector<EpisodeRecord> records,
@@ -110,6 +120,7 @@ std::string campaign_report(const std::vector<CampaignTest>& tests, std::vector<
        "stopped on a joint limit; else R_LM. S_rate = " +
        "N_success / n; the paper's rows are over 120 poses. Convergence times are over the successes.\n\n";
   s += test_rows(tests, by_test);
+  s += extra_flags_note(records);
   s += "\n## Convergence time per scheme (successful episodes)\n\n" + scheme_rows(by_scheme);
   s += "\n## Early stops\n\n" + std::to_string(all.early_goal) + " episodes ended early at the goal (R_LM test met " +
        "for the hold time after convergence), " + std::to_string(all.early_jl) +

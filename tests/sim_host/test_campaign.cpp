@@ -100,6 +100,41 @@ TEST(CampaignReport, CountsExclusiveClassesAndTimesOfSuccesses) {
   EXPECT_EQ(campaign_report({t}, shuffled, 5), md);
 }
 
+// A variant's flags travel with its episodes: written only when set (the
+// paper-parameter lines keep their bytes), read back, refused when one test
+// would mix two sets, and named in the report.
+TEST(CampaignRecords, ExtraFlagsRoundTripAndATestMayNotMixThem) {
+  EpisodeRecord plain = record(1, "none", 10.0), variant = record(2, "none", 12.0);
+  variant.extra = "--lambda 50 --antithetic";
+  EXPECT_EQ(to_json_line(plain).find("extra"), std::string::npos);
+  EpisodeRecord back;
+  ASSERT_TRUE(parse_json_line(to_json_line(variant), back));
+  EXPECT_EQ(back.extra, variant.extra);
+  ASSERT_TRUE(parse_json_line(to_json_line(plain), back));
+  EXPECT_EQ(back.extra, "");
+  const std::string dir = ::testing::TempDir();
+  const auto write = [&dir](const char* name, const std::vector<EpisodeRecord>& recs) {
+    std::ofstream f(dir + name);
+    for (const EpisodeRecord& r : recs) f << to_json_line(r) << "\n";
+    return dir + name;
+  };
+  const std::string a = write("extra_a.jsonl", {variant}), b = write("extra_b.jsonl", {plain});
+  std::vector<EpisodeRecord> out;
+  std::string err;
+  EXPECT_FALSE(read_records({a, b}, out, err));
+  EXPECT_NE(err.find("different --extra flags"), std::string::npos) << err;
+  EpisodeRecord variant_too = plain;
+  variant_too.extra = variant.extra;
+  ASSERT_TRUE(read_records({a, write("extra_c.jsonl", {variant_too})}, out, err)) << err;
+  ASSERT_EQ(out.size(), 2u);
+  CampaignTest t;
+  t.id = 1;
+  t.description = "MPPI-IBVS CASE #0";
+  EXPECT_NE(campaign_report({t}, out, 2).find("- Test 1: `--lambda 50 --antithetic`"), std::string::npos);
+  EXPECT_EQ(campaign_report({t}, {plain}, 1).find("extra"), std::string::npos);
+  for (const char* name : {"extra_a.jsonl", "extra_b.jsonl", "extra_c.jsonl"}) std::remove((dir + name).c_str());
+}
+
 TEST(CampaignFiles, CommittedTestsAreTableTwo) {
   std::vector<CampaignTest> tests;
   std::string err;

@@ -86,15 +86,18 @@ struct EpisodeRecord {
   double max_abs_v = 0.0, max_abs_w = 0.0;  ///< largest commanded |v_i| [m/s], |w_i| [rad/s]
   int faulted_steps = 0;                    ///< periods whose status was not ok
   double wall_s = 0.0;                      ///< host time of the episode [s]
+  std::string extra;                        ///< the --extra flags it ran with ("" for none)
 };
 
-EpisodeRecord make_record(const EpisodeKey& key, const TaskSpec& spec, const EpisodeResult& r, double wall_s);
+EpisodeRecord make_record(const EpisodeKey& key, const TaskSpec& spec, const EpisodeResult& r, double wall_s,
+                          const std::string& extra);
 std::string to_json_line(const EpisodeRecord& r);
 /// Reads a line written by to_json_line; false if it is not one.
 bool parse_json_line(const std::string& line, EpisodeRecord& r);
 
 /// Reads JSON-line files, one record per (test, pose): a repeated key keeps
-/// the first. False with the reason in err (unreadable file, bad line).
+/// the first. False with the reason in err (unreadable file, bad line, a
+/// test whose episodes ran with different --extra flags).
 bool read_records(const std::vector<std::string>& paths, std::vector<EpisodeRecord>& out, std::string& err);
 
 /// The Markdown report of the records (sorted by key), every test of the file
