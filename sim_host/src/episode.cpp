@@ -120,7 +120,7 @@ struct SimClock {
 };
 
 using Loop = ControlLoop<float, HostController, SimClock, platform::MailboxFeatureSensor<float>,
-                         platform::LatchVelocityActuator<float>>;
+                         platform::LatchVelocityActuator<float>, platform::LatchJointEncoder>;
 
 // The world and the controller of one episode.
 struct World {
@@ -131,6 +131,7 @@ struct World {
   SimClock clock;
   platform::MailboxFeatureSensor<float> sensor;
   platform::LatchVelocityActuator<float> actuator;
+  platform::LatchJointEncoder encoder;
 
   explicit World(const TaskSpec& spec)
       : robot(spec.robot),
@@ -161,7 +162,7 @@ std::optional<EpisodeResult> run_episode(const TaskSpec& spec, std::vector<Traje
                                          std::string* error) {
   World w(spec);
   if (!set_up(spec, w, error)) return std::nullopt;
-  Loop loop(*w.controller, w.clock, w.sensor, w.actuator);
+  Loop loop(*w.controller, w.clock, w.sensor, w.actuator, w.encoder);
   EpisodeResult r;
   const int n_steps = static_cast<int>(std::lround(spec.duration_s / spec.dt));
   const double threshold = convergence_threshold(spec.scheme);
@@ -186,10 +187,10 @@ std::optional<EpisodeResult> run_episode(const TaskSpec& spec, std::vector<Traje
     frame.stamp_ns = static_cast<std::uint64_t>(k) * period_ns;  // captured now, on the loop's clock
     if (const auto delivered = faults.pass(frame, k * spec.dt)) w.sensor.post(*delivered);
     w.clock.start_period(static_cast<std::uint64_t>(k) * period_ns);
-    const Status joints = w.controller->observe_joints(w.robot.joints());  // the encoders, read with the frame
+    w.encoder.post(w.robot.joints());  // the encoders, read with the frame
     const LoopTick<float> tick = loop.tick();
     const Vec6<double> v_c = tick.command.cast<double>();
-    note_command(v_c, joints != Status::kOk ? joints : tick.status, r);
+    note_command(v_c, tick.status, r);
     const RobotStepReport rep = w.robot.step(v_c, spec.dt);
     w.actuator.report_applied(w.robot.applied_camera_twist().cast<float>());
     r.joint_limit_stop_steps += rep.joint_limit_stop;

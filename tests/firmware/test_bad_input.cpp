@@ -171,32 +171,54 @@ TEST(BadInput, EveryParameterCaseHasItsStatusAndAZeroCommand) {
   }
 }
 
-// The joint-limit term's input (MppiController::observe_joints): a non-finite
-// joint reading gets its status and a zero command on the next period; the
-// controller recovers with the next good reading; with the term off the
-// joints are not read at all.
-TEST(BadInput, NonFiniteJointsGiveTheirStatusAndAZeroCommandWhenTheJointTermIsOn) {
+// The joints through the loop's encoder port (MppiController::observe_joints):
+// no reading, or a non-finite one with the joint-limit term on, gets its
+// status and a zero command that period, and the next good reading recovers.
+// With the term off a non-finite reading is not used at all.
+struct JointRig {
+  using JointLoop = ControlLoop<float, Controller, StepClock, platform::MailboxFeatureSensor<float>,
+                                platform::LatchVelocityActuator<float>, platform::LatchJointEncoder>;
+  Controller controller;
+  StepClock clock;
+  platform::MailboxFeatureSensor<float> sensor;
+  platform::LatchVelocityActuator<float> actuator;
+  platform::LatchJointEncoder encoder;
+  JointLoop loop{controller, clock, sensor, actuator, encoder};
+  std::uint32_t sequence = 0;
+
+  LoopTick<float> tick_with(const afma6::Joints<double>* q) {
+    if (q) encoder.post(*q);
+    FeatureFrame<float> f = test::frame_at(kStart);
+    f.sequence = ++sequence;
+    f.stamp_ns = clock.t;
+    sensor.post(f);
+    return loop.tick();
+  }
+};
+
+TEST(BadInput, JointReadingsThroughTheEncoderPortGiveTheirStatusAndAZeroCommand) {
   const auto limits = afma6::JointLimits<double>::legacy();
   const afma6::Joints<double> q_mid = 0.5 * (limits.q_min + limits.q_max);
   afma6::Joints<double> q_bad = q_mid;
   q_bad(3) = std::numeric_limits<double>::quiet_NaN();
   for (const bool on : {true, false}) {
-    Rig rig;
+    JointRig rig;
     IbvsModel m = model();
     m.joint_limits = on;
     m.set_joint_bounds(limits, 0.02);
     ASSERT_EQ(rig.controller.configure(bounded_params(), m, CameraIntrinsics<float>::paper()), Status::kOk);
-    ASSERT_EQ(rig.controller.observe_joints(q_mid), Status::kOk);
-    ASSERT_EQ(rig.tick_with(rig.good_frame()).status, Status::kOk) << on;
+    LoopTick<float> tick = rig.tick_with(nullptr);  // the encoders have said nothing yet
+    EXPECT_EQ(tick.status, Status::kNoJointReading) << on;
+    EXPECT_EQ(rig.actuator.last().norm(), 0.0f) << on;
+    for (int k = 0; k < 2; ++k) ASSERT_EQ(rig.tick_with(&q_mid).status, Status::kOk) << on;
     ASSERT_GT(rig.actuator.last().norm(), 0.0f) << on;
-    EXPECT_EQ(rig.controller.observe_joints(q_bad), on ? Status::kNonFiniteInput : Status::kOk);
-    const LoopTick<float> tick = rig.tick_with(rig.good_frame());
+    tick = rig.tick_with(&q_bad);
     EXPECT_EQ(tick.status, on ? Status::kNonFiniteInput : Status::kOk) << on;
     EXPECT_EQ(rig.actuator.last().norm() == 0.0f, on) << on;
-    EXPECT_EQ(rig.controller.observe_joints(q_mid), Status::kOk);
-    const LoopTick<float> back = rig.tick_with(rig.good_frame());
-    EXPECT_EQ(back.status, Status::kOk) << on;
-    EXPECT_GT(back.command.norm(), 0.0f) << on;
+    tick = rig.tick_with(&q_mid);
+    EXPECT_EQ(tick.status, Status::kOk) << on;
+    EXPECT_TRUE(finite_within_bounds(tick.command)) << on;
+    EXPECT_GT(tick.command.norm(), 0.0f) << on;
   }
 }
 

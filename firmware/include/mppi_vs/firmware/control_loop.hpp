@@ -1,10 +1,11 @@
 // The control loop that ships on the board: once per period, read a frame
-// from the feature sensor, run the controller, send the twist to the
-// actuator. Pure glue over ports given as template parameters (see
-// platform/include/mppi_vs/platform/ports.hpp), so it never sees a driver.
+// from the feature sensor (and, for a controller that uses them, the joints
+// from the encoders), run the controller, send the twist to the actuator. Pure glue over ports given as template
+// parameters (see platform/include/mppi_vs/platform/ports.hpp), so it never sees a driver.
 #pragma once
 
 #include <cstdint>
+#include <type_traits>
 
 #include "mppi_vs/firmware/deadline.hpp"
 #include "mppi_vs/firmware/feature_frame.hpp"
@@ -28,7 +29,13 @@ struct LoopConfig {
   FrameGuardConfig guard;
 };
 
-template <class T, class Controller, class Clock, class Sensor, class Actuator>
+/// The default joint port: the loop reads no joints (a controller that does
+/// not use them).
+struct NoJointEncoder {};
+
+/// Encoder: a JointEncoder port (ports.hpp) whose reading goes to the
+/// controller's observe_joints(q) before its step, or NoJointEncoder.
+template <class T, class Controller, class Clock, class Sensor, class Actuator, class Encoder = NoJointEncoder>
 class ControlLoop {
  public:
   ControlLoop(Controller& controller, Clock& clock, Sensor& sensor, Actuator& actuator, const LoopConfig& config = {})
@@ -37,19 +44,29 @@ class ControlLoop {
         sensor_(sensor),
         actuator_(actuator),
         config_(config),
-        guard_(config.guard) {}
+        guard_(config.guard) {
+    static_assert(std::is_same_v<Encoder, NoJointEncoder>, "a loop with a JointEncoder takes it in its constructor");
+  }
+  ControlLoop(Controller& controller, Clock& clock, Sensor& sensor, Actuator& actuator, Encoder& encoder,
+              const LoopConfig& config = {})
+      : ControlLoop(controller, clock, sensor, actuator, config, &encoder) {}
 
   /// One period. The actuator receives zero velocity on any failure, and on
   /// kDeadlineOverrun the controller's fallback (an MPPI controller: the plan
   /// it made last period for this one) for at most max_fallback_periods in a
-  /// row. The controller recovers by itself when good frames return.
+  /// row. The controller recovers by itself when good frames return. A
+  /// period without a good joint reading (kNoJointReading, or the
+  /// controller's status for it) drops its frame and commands zero.
   LoopTick<T> tick() {
     LoopTick<T> out;
     const std::uint64_t t0 = clock_.now_ns();
     if (started_) controller_.observe_applied_twist(actuator_.applied());
+    const Status joints = read_joints();
     FeatureFrame<T> frame;
     if (!sensor_.read(frame)) {
       out.status = Status::kNoFrame;
+    } else if (joints != Status::kOk) {
+      out.status = joints;
     } else if ((out.status = guard_.check(frame, t0)) == Status::kOk) {
       const ClockDeadline<Clock> at{&clock_, t0 + config_.budget_ns};
       const Deadline deadline = config_.budget_ns > 0 ? at.deadline() : Deadline::none();
@@ -68,10 +85,31 @@ class ControlLoop {
   }
 
  private:
+  ControlLoop(Controller& controller, Clock& clock, Sensor& sensor, Actuator& actuator, const LoopConfig& config,
+              Encoder* encoder)
+      : controller_(controller),
+        clock_(clock),
+        sensor_(sensor),
+        actuator_(actuator),
+        encoder_(encoder),
+        config_(config),
+        guard_(config.guard) {}
+
+  Status read_joints() {
+    if constexpr (std::is_same_v<Encoder, NoJointEncoder>) {
+      return Status::kOk;
+    } else {
+      Vec6<double> q;
+      if (!encoder_->read(q)) return Status::kNoJointReading;
+      return controller_.observe_joints(q);
+    }
+  }
+
   Controller& controller_;
   Clock& clock_;
   Sensor& sensor_;
   Actuator& actuator_;
+  Encoder* encoder_ = nullptr;
   LoopConfig config_;
   FrameGuard guard_;
   bool started_ = false;

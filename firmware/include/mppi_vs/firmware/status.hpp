@@ -26,6 +26,7 @@ enum class Status : std::uint8_t {
   kBadTimestamp,        ///< the frame's capture time is in the future
   kNoFrame,             ///< the sensor had no frame this period
   kDeadlineOverrun,     ///< the step ran out of its compute budget; the command is the fallback
+  kNoJointReading,      ///< the joint encoders gave no reading this period
 };
 
 /// A short, static name of a status, for logs.
@@ -49,6 +50,7 @@ inline const char* to_string(Status s) {
     case Status::kBadTimestamp: return "bad_timestamp";
     case Status::kNoFrame: return "no_frame";
     case Status::kDeadlineOverrun: return "deadline_overrun";
+    case Status::kNoJointReading: return "no_joint_reading";
   }
   return "unknown";
 }

@@ -8,6 +8,8 @@
 //                        Vec6<T> applied();             twist executed over the
 //                        last period (joint odometry; the last command if the
 //                        robot gives no feedback)
+//   JointEncoder (optional): bool read(Vec6<double>& q);  joints [m, rad],
+//                        false if no reading this period
 //
 // Host implementations are in platform/host, board ones in platform/board.
 #pragma once
@@ -50,6 +52,24 @@ class LatchVelocityActuator {
  private:
   Vec6<T> last_ = Vec6<T>::Zero();
   Vec6<T> applied_ = Vec6<T>::Zero();
+};
+
+/// Holds the latest joint reading [m, rad] for the loop (posted by a robot
+/// driver, or the simulator); read() fails until the first post.
+class LatchJointEncoder {
+ public:
+  void post(const Vec6<double>& q) {
+    q_ = q;
+    has_reading_ = true;
+  }
+  bool read(Vec6<double>& q) const {
+    if (has_reading_) q = q_;
+    return has_reading_;
+  }
+
+ private:
+  Vec6<double> q_ = Vec6<double>::Zero();
+  bool has_reading_ = false;
 };
 
 }  // namespace mppi_vs::platform
