@@ -101,11 +101,10 @@ bool remaining(const std::vector<EpisodeKey>& plan, const std::string& out_path,
   std::set<EpisodeKey> done;
   if (!out_path.empty() && std::ifstream(out_path)) {
     if (!read_records({out_path}, have, err)) return false;
-    for (const EpisodeRecord& r : have) {
-      if (r.extra != extra)
-        return err = out_path + " holds episodes run with --extra \"" + r.extra + "\", not \"" + extra + "\"", false;
-      done.insert(r.key);
-    }
+    const auto other = std::find_if(have.begin(), have.end(), [&extra](const auto& r) { return r.extra != extra; });
+    if (other != have.end())
+      return err = out_path + " holds episodes run with --extra \"" + other->extra + "\", not \"" + extra + "\"", false;
+    for (const EpisodeRecord& r : have) done.insert(r.key);
   }
   todo.clear();
   for (const EpisodeKey& k : plan)

@@ -22,4 +22,12 @@ diff "$work/all.outcomes.md" "$work/merged.outcomes.md"
 # A second run of the same plan resumes: nothing left to do, nothing appended.
 "$campaign" "$@" --jobs 2 --out "$work/all.jsonl" --quiet
 test "$(wc -l < "$work/all.jsonl")" -eq 20
+# The flags travel with the episodes: every line names them, the report too,
+# and resuming the same file with other flags is refused, appending nothing.
+test "$(grep -c '"extra":"--samples 32 --horizon 20 --duration 3"' "$work/all.jsonl")" -eq 20
+grep -q '^- Test 26: `--samples 32 --horizon 20 --duration 3`' "$work/all.md"
+if "$campaign" --tests 6 --poses 1 --extra "--samples 32 --horizon 20 --duration 2" --out "$work/all.jsonl" --quiet \
+  2>"$work/mixed.err"; then exit 1; fi
+grep -q 'holds episodes run with --extra' "$work/mixed.err"
+test "$(wc -l < "$work/all.jsonl")" -eq 20
 echo "smoke campaign: merged report equals the single run"
