@@ -4,7 +4,8 @@
 // count per control step and its stack high-water mark, and exits with 0 if
 // the hash is the host's, 1 if not, 2 if a step failed.
 //
-// MPPI_VS_IMAGE_PAPER selects the paper's configuration (2000 x 175);
+// MPPI_VS_IMAGE_PAPER selects the paper's configuration (2000 x 175),
+// MPPI_VS_IMAGE_JOINT_TERM the embedded one with the joint-limit term;
 // otherwise the embedded one.
 #include <cinttypes>
 #include <cstdio>
@@ -23,11 +24,19 @@ using Controller = scenario::PaperController;
 constexpr int kSteps = kTask113PaperSteps;
 constexpr std::uint64_t kExpectedHash = kTask113HashPaper;
 constexpr const char* kConfig = "paper 2000x175";
+constexpr bool kJointTerm = false;
+#elif defined(MPPI_VS_IMAGE_JOINT_TERM)
+using Controller = scenario::EmbeddedController;
+constexpr int kSteps = kTask113Steps;
+constexpr std::uint64_t kExpectedHash = kTask113HashJointTerm;
+constexpr const char* kConfig = "embedded with the joint-limit term";
+constexpr bool kJointTerm = true;
 #else
 using Controller = scenario::EmbeddedController;
 constexpr int kSteps = kTask113Steps;
 constexpr std::uint64_t kExpectedHash = kTask113HashEmbedded;
 constexpr const char* kConfig = "embedded";
+constexpr bool kJointTerm = false;
 #endif
 
 constexpr std::uint32_t kPaint = 0xC0FFEE11u;
@@ -63,11 +72,13 @@ int main() {
   platform::SysTickClock clock;
   clock.start();
   const double tpi = ticks_per_instruction(clock);
-  if (scenario::configure_ibvs_case0(g_controller, kTask113Target) != Status::kOk) {
+  if (scenario::configure_ibvs_case0(g_controller, kTask113Target, kJointTerm) != Status::kOk) {
     std::printf("configure failed\n");
     return 2;
   }
-  const scenario::ReplayResult r = scenario::replay(g_controller, kTask113, kSteps, [&] { return clock.now_ticks(); });
+  const afma6::Joints<double> q = scenario::joint_term_reading();
+  const scenario::ReplayResult r = scenario::replay(
+      g_controller, kTask113, kSteps, [&] { return clock.now_ticks(); }, kJointTerm ? &q : nullptr);
   const double instr_per_tick = tpi > 0.0 ? 1.0 / tpi : 0.0;
   std::printf("config=%s steps=%d status=%s\n", kConfig, r.steps, to_string(r.status));
   std::printf("hash=%016" PRIx64 " expected=%016" PRIx64 " %s\n", r.hash, kExpectedHash,

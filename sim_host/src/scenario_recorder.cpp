@@ -45,10 +45,13 @@ void emit_floats(std::string& s, const float* v, int n) {
 }
 
 template <class Controller>
-std::uint64_t host_hash(const RecordedScenario& rec, int n) {
+std::uint64_t host_hash(const RecordedScenario& rec, int n, bool joint_term = false) {
   auto c = std::make_unique<Controller>();
-  if (scenario::configure_ibvs_case0(*c, rec.target) != Status::kOk) return 0;
-  return scenario::replay(*c, rec.steps.data(), n, [] { return std::uint64_t{0}; }).hash;
+  if (scenario::configure_ibvs_case0(*c, rec.target, joint_term) != Status::kOk) return 0;
+  const afma6::Joints<double> q = scenario::joint_term_reading();
+  return scenario::replay(
+             *c, rec.steps.data(), n, [] { return std::uint64_t{0}; }, joint_term ? &q : nullptr)
+      .hash;
 }
 
 }  // namespace
@@ -119,6 +122,9 @@ std::string task113_scenario_source() {
   s += buf;
   std::snprintf(buf, sizeof buf, "inline constexpr unsigned long long kTask113HashPaper = 0x%016llxull;\n",
                 static_cast<unsigned long long>(host_hash<scenario::PaperController>(rec, kScenarioPaperSteps)));
+  s += buf;
+  std::snprintf(buf, sizeof buf, "inline constexpr unsigned long long kTask113HashJointTerm = 0x%016llxull;\n",
+                static_cast<unsigned long long>(host_hash<scenario::EmbeddedController>(rec, kScenarioSteps, true)));
   s += buf;
   return s;
 }

@@ -1,6 +1,7 @@
 // The controller configurations of the firmware image and of the
 // cross-target hash test: MPPI-IBVS CASE #0 with the paper's parameters at
-// the embedded size and at the paper's size, one worker (the board's).
+// the embedded size and at the paper's size, one worker (the board's), and
+// the embedded size with the joint-limit term.
 #pragma once
 
 #include "mppi_vs/firmware/mppi/controller.hpp"
@@ -30,15 +31,29 @@ inline VisualTarget<float> target_of(const Target& t) {
   return v;
 }
 
-/// MPPI-IBVS CASE #0, Table I parameters, seed 1, paper camera.
+/// MPPI-IBVS CASE #0, Table I parameters, seed 1, paper camera; with
+/// joint_term, the joint-limit term on the legacy Afma6 limits less 0.02 m / rad.
 template <class Controller>
-Status configure_ibvs_case0(Controller& c, const Target& target) {
+Status configure_ibvs_case0(Controller& c, const Target& target, bool joint_term = false) {
   const auto cam = CameraIntrinsics<float>::paper();
   mppi::IbvsModel m;
   m.l_case = InteractionCase::kCurrent;
   m.cam_hat = cam;
   m.set_target(target_of(target));
+  m.joint_limits = joint_term;
+  m.set_joint_bounds(afma6::JointLimits<double>::legacy(), 0.02);
   return c.configure(mppi::MppiParams{}, m, cam);
+}
+
+/// The joint-term configuration's constant joint reading [m, rad]: mid-range,
+/// with q0 5 mm inside the term's bound, so that the term binds on the
+/// replay. A check of the term's bits (the map's pseudo-inverse in double,
+/// the joint rows of the rollout) on every target, not a physical trajectory.
+inline afma6::Joints<double> joint_term_reading() {
+  const auto limits = afma6::JointLimits<double>::legacy();
+  afma6::Joints<double> q = 0.5 * (limits.q_min + limits.q_max);
+  q(0) = limits.q_max(0) - 0.025;
+  return q;
 }
 
 }  // namespace mppi_vs::scenario

@@ -59,18 +59,20 @@ struct ReplayResult {
 
 /// Replays n steps the way the control loop runs them: reset with the first
 /// frame, then per period observe the previous executed twist and step.
-/// clock() returns a tick count (any unit); the caller converts.
+/// clock() returns a tick count (any unit); the caller converts. joints, if
+/// given, is the joint reading [m, rad] handed to observe_joints each period.
 template <class Controller, class Clock>
-ReplayResult replay(Controller& controller, const Step* steps, int n, Clock&& clock) {
+ReplayResult replay(Controller& controller, const Step* steps, int n, Clock&& clock,
+                    const Vec6<double>* joints = nullptr) {
   ReplayResult r;
   Fnv1a hash;
   for (int k = 0; k < n; ++k) {
     const FeatureFrame<float> f = frame_of(steps[k], static_cast<std::uint32_t>(k));
     const std::uint64_t t0 = clock();
-    Status s = Status::kOk;
-    if (k == 0)
+    Status s = joints ? controller.observe_joints(*joints) : Status::kOk;  // not ok: no step, a zero command
+    if (s == Status::kOk && k == 0)
       s = controller.reset(f);
-    else
+    else if (s == Status::kOk)
       controller.observe_applied_twist(Vec6<float>(Eigen::Map<const Vec6<float>>(steps[k - 1].applied)));
     Vec6<float> v = Vec6<float>::Zero();
     if (s == Status::kOk) s = controller.step(f, v);

@@ -263,3 +263,4 @@ inline const mppi_vs::scenario::Step kTask113[50] = {
 // Host (x86-64) hashes of the replayed commands.
 inline constexpr unsigned long long kTask113HashEmbedded = 0x77d8d2d20a025c2cull;
 inline constexpr unsigned long long kTask113HashPaper = 0xadb10a6bd7ba10cfull;
+inline constexpr unsigned long long kTask113HashJointTerm = 0xab3b303e49ce153full;
