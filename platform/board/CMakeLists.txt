@@ -19,7 +19,8 @@ function(mppi_vs_add_image name linker_script)
   target_link_options(${name} PRIVATE -T${CMAKE_CURRENT_SOURCE_DIR}/${linker_script} ${MPPI_VS_NO_HEAP_LINK}
                       -Wl,--print-memory-usage -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/${name}.map)
   add_test(NAME board.${name} COMMAND ${name})
-  set_tests_properties(board.${name} PROPERTIES PASS_REGULAR_EXPRESSION "MATCH" FAIL_REGULAR_EXPRESSION "MISMATCH;FAULT")
+  set_tests_properties(board.${name} PROPERTIES PASS_REGULAR_EXPRESSION "MATCH"
+                        FAIL_REGULAR_EXPRESSION "MISMATCH;FAULT;status=([^o]|o[^k])")
   add_test(NAME board.${name}.stack_usage
            COMMAND ${CMAKE_COMMAND} -DSU_FILE=${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/${name}.dir/scenario_image.cpp.su
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/stack_report.cmake)

@@ -96,6 +96,13 @@ bool parse_shard(const std::string& s, CampaignOptions& opt) {
          opt.shard_index <= opt.shard_count;
 }
 
+// Without leading and trailing blanks: the flags are compared byte for byte
+// on resume, and a script's "$a $b" with an empty $b must not differ.
+std::string trimmed(const std::string& s) {
+  const auto b = s.find_first_not_of(' '), e = s.find_last_not_of(' ');
+  return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
+}
+
 // One flag with its value; "" or an error.
 std::string apply(const std::string& flag, const char* value, CampaignOptions& opt) {
   const std::string v = value ? value : "";
@@ -107,11 +114,13 @@ std::string apply(const std::string& flag, const char* value, CampaignOptions& o
     opt.test_set = v;
   else if (flag == "--poses")
     opt.pose_set = v;
-  else if (flag == "--extra" &&
-           std::any_of(v.begin(), v.end(), [](char c) { return c == '"' || c == '\\' || c < ' '; }))
-    return "--extra flags may not hold '\"', '\\' or control characters (they go into the JSON lines as they are)";
+  else if (flag == "--extra" && std::any_of(v.begin(), v.end(), [](char c) {
+             return c == '"' || c == '\\' || c == '`' || static_cast<unsigned char>(c) < 0x20;
+           }))
+    return "--extra flags may not hold '\"', '\\', '`' or control characters (they go into the JSON lines and the "
+           "report as they are)";
   else if (flag == "--extra")
-    opt.extra_args = v;
+    opt.extra_args = trimmed(v);
   else if (flag == "--out")
     opt.out_path = v;
   else if (flag == "--report")

@@ -93,15 +93,20 @@ struct Run {
 };
 
 // The episodes of the plan not yet in the output file (resume). False with
-// the reason in err if the file cannot be read back or holds episodes run
-// with other --extra flags (appending would mix two variants in one test).
+// the reason in err if the file cannot be read back or holds episodes of a
+// planned test run with other --extra flags (appending would mix two
+// variants in one test).
 bool remaining(const std::vector<EpisodeKey>& plan, const std::string& out_path, const std::string& extra,
                std::vector<EpisodeKey>& todo, std::string& err) {
   std::vector<EpisodeRecord> have;
   std::set<EpisodeKey> done;
+  std::set<int> planned_tests;
+  for (const EpisodeKey& k : plan) planned_tests.insert(k.test);
   if (!out_path.empty() && std::ifstream(out_path)) {
     if (!read_records({out_path}, have, err)) return false;
-    const auto other = std::find_if(have.begin(), have.end(), [&extra](const auto& r) { return r.extra != extra; });
+    const auto other = std::find_if(have.begin(), have.end(), [&](const EpisodeRecord& r) {
+      return planned_tests.count(r.key.test) && r.extra != extra;
+    });
     if (other != have.end())
       return err = out_path + " holds episodes run with --extra \"" + other->extra + "\", not \"" + extra + "\"", false;
     for (const EpisodeRecord& r : have) done.insert(r.key);

@@ -120,7 +120,7 @@ struct SimClock {
 };
 
 using Loop = ControlLoop<float, HostController, SimClock, platform::MailboxFeatureSensor<float>,
-                         platform::LatchVelocityActuator<float>, platform::LatchJointEncoder>;
+                         platform::LatchVelocityActuator<float>, platform::MailboxJointEncoder>;
 
 // The world and the controller of one episode.
 struct World {
@@ -131,7 +131,7 @@ struct World {
   SimClock clock;
   platform::MailboxFeatureSensor<float> sensor;
   platform::LatchVelocityActuator<float> actuator;
-  platform::LatchJointEncoder encoder;
+  platform::MailboxJointEncoder encoder;
 
   explicit World(const TaskSpec& spec)
       : robot(spec.robot),

@@ -30,4 +30,10 @@ if "$campaign" --tests 6 --poses 1 --extra "--samples 32 --horizon 20 --duration
   2>"$work/mixed.err"; then exit 1; fi
 grep -q 'holds episodes run with --extra' "$work/mixed.err"
 test "$(wc -l < "$work/all.jsonl")" -eq 20
+# Blanks around the flags do not make another variant (a script's "$a $b"
+# with an empty $b); a backtick is refused (it would break the report).
+"$campaign" --tests 1,6,19,24,26 --poses 1-3,113 --extra " --samples 32 --horizon 20 --duration 3 " --hold 1 \
+  --out "$work/all.jsonl" --quiet
+test "$(wc -l < "$work/all.jsonl")" -eq 20
+if "$campaign" --tests 6 --extra '--duration `3`' --out "$work/tick.jsonl" 2>/dev/null; then exit 1; fi
 echo "smoke campaign: merged report equals the single run"

@@ -177,12 +177,12 @@ TEST(BadInput, EveryParameterCaseHasItsStatusAndAZeroCommand) {
 // With the term off a non-finite reading is not used at all.
 struct JointRig {
   using JointLoop = ControlLoop<float, Controller, StepClock, platform::MailboxFeatureSensor<float>,
-                                platform::LatchVelocityActuator<float>, platform::LatchJointEncoder>;
+                                platform::LatchVelocityActuator<float>, platform::MailboxJointEncoder>;
   Controller controller;
   StepClock clock;
   platform::MailboxFeatureSensor<float> sensor;
   platform::LatchVelocityActuator<float> actuator;
-  platform::LatchJointEncoder encoder;
+  platform::MailboxJointEncoder encoder;
   JointLoop loop{controller, clock, sensor, actuator, encoder};
   std::uint32_t sequence = 0;
 
@@ -199,8 +199,9 @@ struct JointRig {
 TEST(BadInput, JointReadingsThroughTheEncoderPortGiveTheirStatusAndAZeroCommand) {
   const auto limits = afma6::JointLimits<double>::legacy();
   const afma6::Joints<double> q_mid = 0.5 * (limits.q_min + limits.q_max);
-  afma6::Joints<double> q_bad = q_mid;
-  q_bad(3) = std::numeric_limits<double>::quiet_NaN();
+  afma6::Joints<double> q_nan = q_mid, q_far = q_mid;
+  q_nan(3) = std::numeric_limits<double>::quiet_NaN();
+  q_far(0) = limits.q_max(0) + 0.2;  // 0.2 m past the x limit: no robot is there
   for (const bool on : {true, false}) {
     JointRig rig;
     IbvsModel m = model();
@@ -212,13 +213,48 @@ TEST(BadInput, JointReadingsThroughTheEncoderPortGiveTheirStatusAndAZeroCommand)
     EXPECT_EQ(rig.actuator.last().norm(), 0.0f) << on;
     for (int k = 0; k < 2; ++k) ASSERT_EQ(rig.tick_with(&q_mid).status, Status::kOk) << on;
     ASSERT_GT(rig.actuator.last().norm(), 0.0f) << on;
-    tick = rig.tick_with(&q_bad);
-    EXPECT_EQ(tick.status, on ? Status::kNonFiniteInput : Status::kOk) << on;
-    EXPECT_EQ(rig.actuator.last().norm() == 0.0f, on) << on;
+    // A driver that stops posting: the last reading is not served again.
+    EXPECT_EQ(rig.tick_with(nullptr).status, Status::kNoJointReading) << on;
+    EXPECT_EQ(rig.actuator.last().norm(), 0.0f) << on;
+    for (const auto* bad : {&q_nan, &q_far}) {
+      ASSERT_EQ(rig.tick_with(&q_mid).status, Status::kOk) << on;
+      ASSERT_GT(rig.actuator.last().norm(), 0.0f) << on;
+      tick = rig.tick_with(bad);
+      const Status want = bad == &q_nan ? Status::kNonFiniteInput : Status::kJointOutOfRange;
+      EXPECT_EQ(tick.status, on ? want : Status::kOk) << on;
+      EXPECT_EQ(rig.actuator.last().norm() == 0.0f, on) << on;
+    }
     tick = rig.tick_with(&q_mid);
     EXPECT_EQ(tick.status, Status::kOk) << on;
     EXPECT_TRUE(finite_within_bounds(tick.command)) << on;
     EXPECT_GT(tick.command.norm(), 0.0f) << on;
+  }
+}
+
+// Without the loop: with the term on, a step before any joint reading, or
+// after a refused one, is refused with a zero command; off, no reading is needed.
+TEST(BadInput, JointTermStepsNeedAGoodJointReading) {
+  const auto limits = afma6::JointLimits<double>::legacy();
+  const afma6::Joints<double> q_mid = 0.5 * (limits.q_min + limits.q_max);
+  afma6::Joints<double> q_inf = q_mid;
+  q_inf(1) = std::numeric_limits<double>::infinity();
+  for (const bool on : {true, false}) {
+    Controller c;
+    IbvsModel m = model();
+    m.joint_limits = on;
+    m.set_joint_bounds(limits, 0.02);
+    ASSERT_EQ(c.configure(bounded_params(), m, CameraIntrinsics<float>::paper()), Status::kOk);
+    const FeatureFrame<float> f = test::frame_at(kStart);
+    ASSERT_EQ(c.reset(f), Status::kOk);
+    Vec6<float> v = Vec6<float>::Constant(1.0f);
+    EXPECT_EQ(c.step(f, v), on ? Status::kNonFiniteInput : Status::kOk) << on;  // no reading yet
+    EXPECT_EQ(v.norm() == 0.0f, on) << on;
+    ASSERT_EQ(c.observe_joints(q_mid), Status::kOk);
+    ASSERT_EQ(c.step(f, v), Status::kOk) << on;
+    EXPECT_GT(v.norm(), 0.0f) << on;
+    EXPECT_EQ(c.observe_joints(q_inf), on ? Status::kNonFiniteInput : Status::kOk);
+    EXPECT_EQ(c.step(f, v), on ? Status::kNonFiniteInput : Status::kOk) << on;
+    EXPECT_EQ(v.norm() == 0.0f, on) << on;
   }
 }
 

@@ -27,6 +27,7 @@ enum class Status : std::uint8_t {
   kNoFrame,             ///< the sensor had no frame this period
   kDeadlineOverrun,     ///< the step ran out of its compute budget; the command is the fallback
   kNoJointReading,      ///< the joint encoders gave no reading this period
+  kJointOutOfRange,     ///< a joint reading far outside the robot's limits: an encoder error
 };
 
 /// A short, static name of a status, for logs.
@@ -51,6 +52,7 @@ inline const char* to_string(Status s) {
     case Status::kNoFrame: return "no_frame";
     case Status::kDeadlineOverrun: return "deadline_overrun";
     case Status::kNoJointReading: return "no_joint_reading";
+    case Status::kJointOutOfRange: return "joint_out_of_range";
   }
   return "unknown";
 }

@@ -54,17 +54,20 @@ class LatchVelocityActuator {
   Vec6<T> applied_ = Vec6<T>::Zero();
 };
 
-/// Holds the latest joint reading [m, rad] for the loop (posted by a robot
-/// driver, or the simulator); read() fails until the first post.
-class LatchJointEncoder {
+/// A one-slot mailbox for the joint reading [m, rad] (posted by a robot
+/// driver, or the simulator, each period): read() hands a reading over once,
+/// so a driver that stops posting gives the loop no reading, not a stale one.
+class MailboxJointEncoder {
  public:
   void post(const Vec6<double>& q) {
     q_ = q;
     has_reading_ = true;
   }
-  bool read(Vec6<double>& q) const {
-    if (has_reading_) q = q_;
-    return has_reading_;
+  bool read(Vec6<double>& q) {
+    if (!has_reading_) return false;
+    q = q_;
+    has_reading_ = false;
+    return true;
   }
 
  private:

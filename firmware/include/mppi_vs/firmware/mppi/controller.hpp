@@ -3,8 +3,6 @@
 // first frame, step per frame, observe_applied_twist from odometry).
 #pragma once
 
-#include <limits>
-
 #include "mppi_vs/firmware/depth_estimator.hpp"
 #include "mppi_vs/firmware/feature_frame.hpp"
 #include "mppi_vs/firmware/mppi/core.hpp"
@@ -69,20 +67,30 @@ class MppiController {
   /// this period (the encoders), before step(). Computes the twist-to-joint-
   /// rate map q_dot = pinv(eJe(q)) eVc v_c there in double (the Cortex-M7's
   /// FPU has double) and hands q and the map, rounded to float, to the model.
-  /// kOk and nothing done when the term is off. kNonFiniteInput for a
-  /// non-finite q: the model then holds a NaN joint, so the next step() is
-  /// refused by the core's input check (zero velocity) until a good q comes.
+  /// kOk and nothing done when the term is off. A non-finite q
+  /// (kNonFiniteInput) or one more than kJointSlack beyond the term's bounds
+  /// (kJointOutOfRange: an encoder error) leaves NaN joints in the model, so
+  /// the next step() is refused (zero velocity) until a good reading comes.
   /// A template so that explicit instantiations for other models skip it.
   template <class M = Model>
   Status observe_joints(const afma6::Joints<double>& q) {
-    if (!core_.model().joint_limits) return Status::kOk;
-    if (!q.allFinite()) {
-      core_.set_model_joints(Vec6<float>::Constant(std::numeric_limits<float>::quiet_NaN()), Mat6<float>::Zero());
-      return Status::kNonFiniteInput;
+    const M& m = core_.model();
+    if (!m.joint_limits) return Status::kOk;
+    Status s = q.allFinite() ? Status::kOk : Status::kNonFiniteInput;
+    for (int j = 0; j < 6 && s == Status::kOk; ++j)
+      if (!(q(j) >= static_cast<double>(m.q_lo[j]) - kJointSlack &&
+            q(j) <= static_cast<double>(m.q_hi[j]) + kJointSlack))
+        s = Status::kJointOutOfRange;
+    if (s != Status::kOk) {
+      core_.set_model_joints(Vec6<float>::Constant(M::kNoReading), Mat6<float>::Zero());
+      return s;
     }
     core_.set_model_joints(q.cast<float>(), afma6::qdot_of_camera_twist<double>(q).cast<float>());
     return Status::kOk;
   }
+  /// How far beyond the joint term's bounds a reading may lie [m, rad]: the
+  /// bounds are the limits less a margin, and a robot on its limit is inside.
+  static constexpr double kJointSlack = 0.1;
 
   const Core& core() const { return core_; }
   const DepthEstimator<float>& depth() const { return depth_; }

@@ -66,8 +66,7 @@ class MppiCore {
 
   /// Zero control sequence, step counter back to 0.
   void reset() {
-    for (int t = 0; t < T; ++t)
-      for (int j = 0; j < 6; ++j) u_[t][j] = 0.0f;
+    std::memset(u_, 0, sizeof u_);  // all-zero bits: 0.0f
     smoother_.reset();
     step_ = 0;
   }
@@ -286,8 +285,7 @@ class MppiCore {
   Model model_;
   bool configured_ = false;
   std::uint64_t step_ = 0;
-  float sigma_[6] = {};
-  float r_[6] = {};
+  float sigma_[6] = {}, r_[6] = {};  // std of du [m/s, rad/s], diag(R) of the control cost
   float u_[T][6] = {};
   SavitzkyGolay9 smoother_;
   bool skipped_[W] = {};

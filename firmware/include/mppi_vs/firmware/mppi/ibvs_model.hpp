@@ -21,6 +21,7 @@ namespace mppi_vs::mppi {
 struct IbvsModel {
   static constexpr int kJoint0 = 3 * kNumPoints;  ///< index of q_0 in the state
   static constexpr int kStateDim = kJoint0 + 6;
+  static constexpr float kNoReading = std::numeric_limits<float>::quiet_NaN();
 
   InteractionCase l_case = InteractionCase::kCurrent;
   float q_weight = 2.5f;   ///< Q = q_weight I8 [1/px^2]
@@ -35,8 +36,10 @@ struct IbvsModel {
   bool joint_limits = false;             ///< the joint-limit term
   float joint_limit_cost = 1e7f;
   float q_lo[6] = {}, q_hi[6] = {};  ///< joint bounds of the term (limits less the margin) [m, rad]
-  float q_now[6] = {};               ///< joints measured this period [m, rad]
-  float qdot_map[6][6] = {};         ///< q_dot = qdot_map v_c [m/s, rad/s] near q_now
+  /// Joints measured this period [m, rad]; NaN until the first reading, so
+  /// that with the term on a step before observe_joints is refused.
+  float q_now[6] = {kNoReading, kNoReading, kNoReading, kNoReading, kNoReading, kNoReading};
+  float qdot_map[6][6] = {};  ///< q_dot = qdot_map v_c [m/s, rad/s] near q_now
 
   /// The joint term's bounds: the limits less margin on each side [m, rad],
   /// computed in T and rounded once to float.
@@ -78,7 +81,7 @@ struct IbvsModel {
       x[2 * i + 1] = f.uv[i](1);
       x[2 * kNumPoints + i] = Z[i];
     }
-    for (int j = 0; j < 6; ++j) x[kJoint0 + j] = q_now[j];
+    for (int j = 0; j < 6; ++j) x[kJoint0 + j] = joint_limits ? q_now[j] : 0.0f;
   }
 
   template <int L>

@@ -58,22 +58,22 @@ struct ReplayResult {
 };
 
 /// Replays n steps the way the control loop runs them: reset with the first
-/// frame, then per period observe the previous executed twist and step.
-/// clock() returns a tick count (any unit); the caller converts. joints, if
-/// given, is the joint reading [m, rad] handed to observe_joints each period.
+/// good period, then per period observe the previous executed twist and
+/// step. clock() returns a tick count (any unit); the caller converts.
+/// joints, if given, is the joint reading [m, rad] handed to observe_joints
+/// each period; a period whose reading is refused commands zero.
 template <class Controller, class Clock>
 ReplayResult replay(Controller& controller, const Step* steps, int n, Clock&& clock,
                     const Vec6<double>* joints = nullptr) {
   ReplayResult r;
   Fnv1a hash;
+  bool started = false;
   for (int k = 0; k < n; ++k) {
     const FeatureFrame<float> f = frame_of(steps[k], static_cast<std::uint32_t>(k));
     const std::uint64_t t0 = clock();
-    Status s = joints ? controller.observe_joints(*joints) : Status::kOk;  // not ok: no step, a zero command
-    if (s == Status::kOk && k == 0)
-      s = controller.reset(f);
-    else if (s == Status::kOk)
-      controller.observe_applied_twist(Vec6<float>(Eigen::Map<const Vec6<float>>(steps[k - 1].applied)));
+    if (started) controller.observe_applied_twist(Vec6<float>(Eigen::Map<const Vec6<float>>(steps[k - 1].applied)));
+    Status s = joints ? controller.observe_joints(*joints) : Status::kOk;
+    if (s == Status::kOk && !started) started = (s = controller.reset(f)) == Status::kOk;
     Vec6<float> v = Vec6<float>::Zero();
     if (s == Status::kOk) s = controller.step(f, v);
     const std::uint64_t dt = clock() - t0;
