@@ -100,3 +100,40 @@ TEST(NoAllocation, MppiControlStepsSerialAndThreaded) {
   }
   EXPECT_EQ(test::allocation_count() - before, 0u);
 }
+
+// The board's loop with the joint-limit term: the encoder port, the
+// joint-rate map (eJe and its pseudo-inverse) and the step allocate nothing.
+TEST(NoAllocation, MppiLoopTickWithTheJointTermAndEncoder) {
+  using Controller = mppi::MppiController<mppi::IbvsModel, 64, 20, 1>;
+  static Controller c;
+  mppi::IbvsModel m;
+  m.set_target(test::target_at(paper_desired_pose_1<double>()));
+  m.joint_limits = true;
+  const auto limits = afma6::JointLimits<double>::legacy();
+  m.set_joint_bounds(limits, 0.02);
+  ASSERT_EQ(c.configure(mppi::MppiParams{}, m, CameraIntrinsics<float>::paper()), Status::kOk);
+  FakeClock clock;
+  platform::MailboxFeatureSensor<float> sensor;
+  platform::LatchVelocityActuator<float> actuator;
+  platform::MailboxJointEncoder encoder;
+  ControlLoop<float, Controller, FakeClock, platform::MailboxFeatureSensor<float>,
+              platform::LatchVelocityActuator<float>, platform::MailboxJointEncoder>
+      loop(c, clock, sensor, actuator, encoder);
+  const auto f = test::frame_at(pose_from_paper(0.44, -0.23, -1.35, 10.95, -20.48, -50.15));
+  const afma6::Joints<double> q = 0.5 * (limits.q_min + limits.q_max);
+  const auto tick = [&](int k) {
+    FeatureFrame<float> fk = f;
+    fk.sequence = static_cast<std::uint32_t>(k);
+    fk.stamp_ns = clock.t;
+    sensor.post(fk);
+    encoder.post(q);
+    return loop.tick().status;
+  };
+#if defined(__SANITIZE_ADDRESS__)
+  ASSERT_EQ(tick(0), Status::kOk);  // the sanitizer runtimes' lazy first-use allocations (see above)
+#endif
+  const std::size_t before = test::allocation_count();
+  for (int k = 1; k <= 10; ++k) ASSERT_EQ(tick(k), Status::kOk);
+  EXPECT_GT(actuator.last().norm(), 0.0f);
+  EXPECT_EQ(test::allocation_count() - before, 0u);
+}
