@@ -18,26 +18,34 @@
 
 namespace mppi_vs::platform {
 
-/// A one-slot mailbox: the producer (a tracker, or the simulator) posts the
-/// latest frame; read() hands it over once.
-template <class T>
-class MailboxFeatureSensor {
+/// A one-slot mailbox: the producer posts the latest value; read() hands it
+/// over once, so a producer that stops posting gives the reader nothing, not
+/// a stale value.
+template <class V>
+class Mailbox {
  public:
-  void post(const FeatureFrame<T>& f) {
-    frame_ = f;
+  void post(const V& v) {
+    value_ = v;
     full_ = true;
   }
-  bool read(FeatureFrame<T>& f) {
+  bool read(V& v) {
     if (!full_) return false;
-    f = frame_;
+    v = value_;
     full_ = false;
     return true;
   }
 
  private:
-  FeatureFrame<T> frame_;
+  V value_{};
   bool full_ = false;
 };
+
+/// The feature sensor: a tracker, or the simulator, posts each frame.
+template <class T>
+using MailboxFeatureSensor = Mailbox<FeatureFrame<T>>;
+/// The joint encoder: a robot driver, or the simulator, posts the joints
+/// [m, rad] each period.
+using MailboxJointEncoder = Mailbox<Vec6<double>>;
 
 /// Keeps the last command for the consumer (a robot driver, or the simulator).
 template <class T>
@@ -52,27 +60,6 @@ class LatchVelocityActuator {
  private:
   Vec6<T> last_ = Vec6<T>::Zero();
   Vec6<T> applied_ = Vec6<T>::Zero();
-};
-
-/// A one-slot mailbox for the joint reading [m, rad] (posted by a robot
-/// driver, or the simulator, each period): read() hands a reading over once,
-/// so a driver that stops posting gives the loop no reading, not a stale one.
-class MailboxJointEncoder {
- public:
-  void post(const Vec6<double>& q) {
-    q_ = q;
-    has_reading_ = true;
-  }
-  bool read(Vec6<double>& q) {
-    if (!has_reading_) return false;
-    q = q_;
-    has_reading_ = false;
-    return true;
-  }
-
- private:
-  Vec6<double> q_ = Vec6<double>::Zero();
-  bool has_reading_ = false;
 };
 
 }  // namespace mppi_vs::platform
