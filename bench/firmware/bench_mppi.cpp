@@ -102,6 +102,25 @@ void BM_MppiStep(benchmark::State& state) {
   state.counters["sizeof_controller_bytes"] = static_cast<double>(sizeof(Controller));
 }
 
+// MPPI-IBVS at the paper's size, one thread, for each L_hat case (the argument).
+// CASE #2 and #3 read L(s*, Z*) in the lane loop; this guards their vectorization.
+void BM_MppiIbvsCase(benchmark::State& state) {
+  using Controller = mppi::MppiController<mppi::IbvsModel, 2000, 175, 2>;
+  auto c = std::make_unique<Controller>();
+  mppi::IbvsModel m = make_model<mppi::IbvsModel>();
+  m.l_case = static_cast<InteractionCase>(state.range(0));
+  if (c->configure(mppi::MppiParams{}, m, kCam) != Status::kOk) state.SkipWithError("configure");
+  const auto f = task113_frame();
+  c->reset(f);
+  platform::ThreadPool pool(1);
+  Vec6<float> v;
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop idiom
+    benchmark::DoNotOptimize(c->step(f, v, pool));
+    benchmark::DoNotOptimize(v.data());
+  }
+  state.SetItemsProcessed(state.iterations() * 2000 * 175);
+}
+
 void BM_GaussianLanes(benchmark::State& state) {
   mppi::GaussianLanes<16> g;
   g.seed(1, 2, 0);
@@ -186,5 +205,6 @@ MPPI_VS_GRID(mppi::IbvsModel);
 MPPI_VS_GRID(mppi::Dvs3dModel);
 MPPI_VS_GRID(mppi::PbvsModel<mppi::PbvsVisibility::kNone>);
 
+BENCHMARK(BM_MppiIbvsCase)->ArgName("case")->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_GaussianLanes);
 BENCHMARK(BM_ReferenceMppiIbvs)->Args({2000, 175})->Unit(benchmark::kMillisecond)->Iterations(3);

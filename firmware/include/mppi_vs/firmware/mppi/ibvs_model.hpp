@@ -145,8 +145,13 @@ struct IbvsModel {
       float* xu = x[2 * i];
       float* xv = x[2 * i + 1];
       float* xz = x[2 * kNumPoints + i];
-      const float* lu = l_star[2 * i];
-      const float* lv = l_star[2 * i + 1];
+      // Copies of the L(s*) rows: read through pointers, the compiler could not rule out that
+      // the state writes alias them, and left the kDesired and kMean kernels scalar (10x slower).
+      float lu[6], lv[6];
+      for (int c = 0; c < 6; ++c) {
+        lu[c] = l_star[2 * i][c];
+        lv[c] = l_star[2 * i + 1][c];
+      }
       const float z_des = z_star[i];
       for (int l = 0; l < L; ++l) {
         const float vx = v[0][l], vy = v[1][l], vz = v[2][l], wx = v[3][l], wy = v[4][l], wz = v[5][l];
