@@ -16,12 +16,13 @@ function(mppi_vs_add_test name)
 endfunction()
 
 mppi_vs_add_test(test_model
-  model/test_math.cpp model/test_pose.cpp model/test_interaction.cpp model/test_afma6.cpp model/test_pinv.cpp)
+  model/test_math.cpp model/test_pose.cpp model/test_interaction.cpp model/test_afma6.cpp model/test_pinv.cpp
+  model/test_lane_math.cpp)
 target_link_libraries(test_model PRIVATE mppi_vs_model)
 
 mppi_vs_add_test(test_firmware firmware/test_classical.cpp firmware/test_no_alloc.cpp firmware/alloc_counter.cpp
   firmware/test_bad_input.cpp
-  firmware/test_mppi.cpp firmware/test_ibvs_joint_term.cpp)
+  firmware/test_mppi.cpp firmware/test_ibvs_joint_term.cpp firmware/test_pbvs_lanes.cpp)
 target_link_libraries(test_firmware PRIVATE mppi_vs_platform)
 target_link_libraries(test_firmware PRIVATE mppi_vs_firmware)
 

@@ -57,7 +57,11 @@ inline T pow2i(int n) {
 // Round to nearest integer, ties away from zero; |x| must fit in int.
 template <class T>
 inline int round_to_int(T x) {
-  return static_cast<int>(x < T(0) ? x - T(0.5) : x + T(0.5));
+  // x + 0.5 with the sign of x (x + (-0.5) is x - 0.5 bit for bit; -0 gives 0
+  // either way): bit operations, not a branch, so that lane loops vectorize.
+  using U = typename Bits<T>::U;
+  const U sign = to_bits(x) & (U(1) << (8 * sizeof(T) - 1));
+  return static_cast<int>(x + from_bits<T>(to_bits(T(0.5)) | sign));
 }
 
 template <class T>
@@ -85,26 +89,39 @@ inline T sqrt(T x) {
 }
 
 /// e^x. Results below the smallest normal number are flushed to 0.
+namespace detail {
 template <class T>
-inline T exp(T x) {
-  static_assert(std::is_floating_point_v<T>, "exp: floating-point only");
-  constexpr bool kD = detail::kIsDouble<T>;
-  const T kMaxArg = kD ? T(709.0) : T(88.5);
-  const T kMinArg = kD ? T(-708.0) : T(-87.0);
-  if (is_nan(x)) return x;
-  if (x > kMaxArg) return std::numeric_limits<T>::infinity();
-  if (x < kMinArg) return T(0);
+constexpr T kExpMaxArg = kIsDouble<T> ? T(709.0) : T(88.5);
+template <class T>
+constexpr T kExpMinArg = kIsDouble<T> ? T(-708.0) : T(-87.0);
+// e^x = p 2^k for x inside [kExpMinArg, kExpMaxArg]: returns p, sets k.
+template <class T>
+inline T exp_kernel(T x, int& k) {
+  constexpr bool kD = kIsDouble<T>;
   // Cody-Waite: ln2 split so that k * kLn2Hi is exact.
   const T kLn2Hi = kD ? T(6.93147180369123816490e-01) : T(0.693145751953125);
   const T kLn2Lo = kD ? T(1.90821492927058770002e-10) : T(1.428606765330187045e-06);
   const T kLog2e = T(1.44269504088896338700);
-  const int k = detail::round_to_int(x * kLog2e);
+  k = round_to_int(x * kLog2e);
   const T kf = static_cast<T>(k);
   const T r = (x - kf * kLn2Hi) - kf * kLn2Lo;  // |r| <= 0.35
   // Taylor series in Horner form: 1 + r (1 + r/2 (1 + r/3 (...)))
   const int terms = kD ? 14 : 8;
   T p = T(1);
   for (int n = terms; n >= 1; --n) p = T(1) + p * r / static_cast<T>(n);
+  return p;
+}
+}  // namespace detail
+
+template <class T>
+inline T exp(T x) {
+  static_assert(std::is_floating_point_v<T>, "exp: floating-point only");
+  constexpr bool kD = detail::kIsDouble<T>;
+  if (is_nan(x)) return x;
+  if (x > detail::kExpMaxArg<T>) return std::numeric_limits<T>::infinity();
+  if (x < detail::kExpMinArg<T>) return T(0);
+  int k = 0;
+  const T p = detail::exp_kernel(x, k);
   // k in [-1022, 1023] for double, [-126, 127] for float, by the range checks.
   if (k > (kD ? 1023 : 127)) return p * detail::pow2i<T>(k - 1) * T(2);
   if (k < (kD ? -1022 : -126)) return p * detail::pow2i<T>(k + 1) * T(0.5);

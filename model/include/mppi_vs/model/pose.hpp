@@ -37,15 +37,38 @@ template <class T>
 inline T small_angle() {
   return std::is_same_v<T, double> ? T(1e-4) : T(2e-2);
 }
+// The series and the direct forms are functions of their own so that the
+// branch-free lane versions (lane_math.hpp) compute exactly the same operations.
+template <class T>
+inline T sinc_series(T x) {
+  return T(1) - x * x / T(6) + x * x * x * x / T(120);
+}
+template <class T>
+inline T one_minus_cos_over_sq_series(T x) {
+  return T(0.5) - x * x / T(24) + x * x * x * x / T(720);
+}
 template <class T>
 inline T sinc(T x) {
-  if (dmath::abs(x) < small_angle<T>()) return T(1) - x * x / T(6) + x * x * x * x / T(120);
+  if (dmath::abs(x) < small_angle<T>()) return sinc_series(x);
   return dmath::sin(x) / x;
 }
 template <class T>
 inline T one_minus_cos_over_sq(T x) {
-  if (dmath::abs(x) < small_angle<T>()) return T(0.5) - x * x / T(24) + x * x * x * x / T(720);
+  if (dmath::abs(x) < small_angle<T>()) return one_minus_cos_over_sq_series(x);
   return (T(1) - dmath::cos(x)) / (x * x);
+}
+// k = (1 - sinc(theta) / sinc^2(theta/2)) / theta^2 of L_thetau, -> 1/12 + theta^2/720 near 0.
+template <class T>
+inline T thetau_k_threshold() {
+  return T(4) * small_angle<T>();
+}
+template <class T>
+inline T thetau_k_series(T theta) {
+  return T(1) / T(12) + theta * theta / T(720);
+}
+template <class T>
+inline T thetau_k_direct(T theta, T sinc_theta, T sinc_half_theta) {
+  return (T(1) - sinc_theta / (sinc_half_theta * sinc_half_theta)) / (theta * theta);
 }
 }  // namespace detail
 
@@ -117,14 +140,9 @@ template <class T>
 inline Mat3<T> interaction_thetau(const Vec3<T>& tu) {
   const T theta = dmath::sqrt(tu.squaredNorm());
   const Mat3<T> S = skew(tu);  // theta [u]x
-  // (1 - sinc(theta) / sinc^2(theta/2)) / theta^2, -> 1/12 + theta^2/720 near 0.
-  T k;
-  if (theta < T(4) * detail::small_angle<T>()) {
-    k = T(1) / T(12) + theta * theta / T(720);
-  } else {
-    const T sh = detail::sinc(theta / T(2));
-    k = (T(1) - detail::sinc(theta) / (sh * sh)) / (theta * theta);
-  }
+  const T k = theta < detail::thetau_k_threshold<T>()
+                  ? detail::thetau_k_series(theta)
+                  : detail::thetau_k_direct(theta, detail::sinc(theta), detail::sinc(theta / T(2)));
   return Mat3<T>::Identity() + T(0.5) * S + k * (S * S);
 }
 

@@ -9,20 +9,12 @@
 #pragma once
 
 #include "mppi_vs/firmware/mppi/dvs3d_model.hpp"
+#include "mppi_vs/model/lane_math.hpp"
 #include "mppi_vs/model/pose.hpp"
 
 namespace mppi_vs::mppi {
 
 enum class PbvsVisibility : std::uint8_t { kNone = 0, kEq17 = 1, kEq18 = 2 };
-
-namespace detail {
-// c*R_c and L_thetau from theta-u, for one lane.
-inline void pbvs_jacobians(float tux, float tuy, float tuz, Mat3<float>& R, Mat3<float>& L_tu) {
-  const Vec3<float> tu(tux, tuy, tuz);
-  R = rotation_from_thetau(tu);
-  L_tu = interaction_thetau(tu);
-}
-}  // namespace detail
 
 template <PbvsVisibility kVis>
 struct PbvsModel {
@@ -57,14 +49,14 @@ struct PbvsModel {
 
   template <int L>
   void step(float (&x)[kStateDim][L], const float (&v)[6][L], float dt) const {
+    // c*t_c' = c*R_c v, (theta u)' = L_thetau w, branch-free per lane (lane_math.hpp:
+    // the same bits as rotation_from_thetau and interaction_thetau, in SIMD registers).
     for (int l = 0; l < L; ++l) {
-      Mat3<float> R, L_tu;
-      detail::pbvs_jacobians(x[3][l], x[4][l], x[5][l], R, L_tu);
-      const Vec3<float> lin(v[0][l], v[1][l], v[2][l]), ang(v[3][l], v[4][l], v[5][l]);
-      const Vec3<float> dt_c = R * lin, dtu = L_tu * ang;
+      float R[3][3], L_tu[3][3];
+      lanes::thetau_rotation_and_interaction(x[3][l], x[4][l], x[5][l], R, L_tu);
       for (int c = 0; c < 3; ++c) {
-        x[c][l] += dt_c(c) * dt;
-        x[3 + c][l] += dtu(c) * dt;
+        x[c][l] += lanes::dot3(R[c], v[0][l], v[1][l], v[2][l]) * dt;
+        x[3 + c][l] += lanes::dot3(L_tu[c], v[3][l], v[4][l], v[5][l]) * dt;
       }
     }
     if constexpr (kVis == PbvsVisibility::kEq18) {
@@ -94,20 +86,27 @@ struct PbvsModel {
  private:
   // Exponential barrier of eq. 17; a point behind the camera costs as much as
   // the largest barrier value (the exponent is capped at 80 to stay finite).
+  // Branch-free per lane (lane_math.hpp), the same bits as with Eigen and dmath.
   template <int L>
   void add_eq17(const float (&x)[kStateDim][L], float (&q)[L]) const {
     for (int l = 0; l < L; ++l) {
-      const Mat3<float> R = rotation_from_thetau(Vec3<float>(x[3][l], x[4][l], x[5][l]));
-      const Vec3<float> t(x[0][l], x[1][l], x[2][l]);
+      float R[3][3], L_unused[3][3];  // the interaction rows are dead code here, dropped by the compiler
+      lanes::thetau_rotation_and_interaction(x[3][l], x[4][l], x[5][l], R, L_unused);
       float barrier = 0.0f;
+#pragma GCC unroll 4  // straight-line lane body: the loop over lanes is the one to vectorize
       for (int i = 0; i < kNumPoints; ++i) {
-        const Vec3<float> cdP(p_star[3 * i], p_star[3 * i + 1], p_star[3 * i + 2]);
-        const Vec3<float> cP = R.transpose() * (cdP - t);  // cMc* = (c*Mc)^-1
-        const bool behind = !(cP(2) > 0.0f);
-        const float ax = behind ? 1e3f : dmath::abs(cP(0) / cP(2));
-        const float ay = behind ? 1e3f : dmath::abs(cP(1) / cP(2));
+        // cP = c*R_c^T (c*P - c*t_c): cMc* = (c*Mc)^-1, R^T's rows are R's columns.
+        const float d0 = p_star[3 * i] - x[0][l], d1 = p_star[3 * i + 1] - x[1][l], d2 = p_star[3 * i + 2] - x[2][l];
+        const float R_col0[3] = {R[0][0], R[1][0], R[2][0]}, R_col1[3] = {R[0][1], R[1][1], R[2][1]},
+                    R_col2[3] = {R[0][2], R[1][2], R[2][2]};
+        const float X = lanes::dot3(R_col0, d0, d1, d2), Y = lanes::dot3(R_col1, d0, d1, d2),
+                    Z = lanes::dot3(R_col2, d0, d1, d2);
+        const std::uint32_t behind = lanes::mask(!(Z > 0.0f));
+        const float ax = lanes::select(behind, 1e3f, lanes::abs(X / Z));
+        const float ay = lanes::select(behind, 1e3f, lanes::abs(Y / Z));
         const float ex = alpha * (ax - x_max), ey = alpha * (ay - y_max);
-        barrier += dmath::exp(ex < 80.0f ? ex : 80.0f) + dmath::exp(ey < 80.0f ? ey : 80.0f);
+        barrier += lanes::exp(lanes::select(lanes::mask(ex < 80.0f), ex, 80.0f)) +
+                   lanes::exp(lanes::select(lanes::mask(ey < 80.0f), ey, 80.0f));
       }
       q[l] += beta * barrier;
     }

@@ -1,0 +1,129 @@
+// The branch-free lane forms against the scalar functions they replace in the
+// MPPI lane loops: the same bits on every input where the scalar one is
+// defined (the scalar ones are tested against libm and closed forms in
+// test_math.cpp and test_pose.cpp).
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include "mppi_vs/model/lane_math.hpp"
+
+using namespace mppi_vs;
+
+namespace {
+std::uint32_t bits(float x) {
+  std::uint32_t u;
+  std::memcpy(&u, &x, sizeof u);
+  return u;
+}
+
+// Angles around every quadrant boundary k pi/4 up to |x| = 6000, the small-angle
+// thresholds, zeros and subnormals, and uniform draws over the accurate range.
+std::vector<float> test_angles() {
+  std::vector<float> xs = {0.0f, -0.0f, 1e-40f, -1e-40f, 1e-8f, 0.02f, -0.02f, 0.08f, 1e6f, -3e8f, 9.9e8f};
+  for (int k = -7640; k <= 7640; k += 7) {
+    float x = static_cast<float>(k) * 0.785398163397448f;
+    for (int step = 0; step < 4; ++step) {
+      xs.push_back(x);
+      xs.push_back(-x);
+      x = std::nextafter(x, std::numeric_limits<float>::infinity());
+    }
+  }
+  for (float t : {0.02f, 0.04f, 0.08f})
+    for (int i = -20; i <= 20; ++i) xs.push_back(t + static_cast<float>(i) * 1e-9f);
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<float> u(-6000.0f, 6000.0f), v(-4.0f, 4.0f);
+  for (int i = 0; i < 20000; ++i) {
+    xs.push_back(u(gen));
+    xs.push_back(v(gen));
+  }
+  return xs;
+}
+}  // namespace
+
+TEST(LaneMath, SinCosGiveTheScalarBits) {
+  for (const float x : test_angles()) {
+    float s, c;
+    lanes::sincos(x, s, c);
+    ASSERT_EQ(bits(s), bits(dmath::sin(x))) << x;
+    ASSERT_EQ(bits(c), bits(dmath::cos(x))) << x;
+  }
+}
+
+TEST(LaneMath, SinCosAreNaNForNonFiniteAndHugeArguments) {
+  for (const float x : {std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity(),
+                        std::numeric_limits<float>::quiet_NaN(), 1e9f, -2e12f, std::numeric_limits<float>::max()}) {
+    float s = 0.0f, c = 0.0f;
+    lanes::sincos(x, s, c);
+    EXPECT_TRUE(dmath::is_nan(s)) << x;
+    EXPECT_TRUE(dmath::is_nan(c)) << x;
+  }
+}
+
+TEST(LaneMath, SincAndOneMinusCosGiveTheScalarBits) {
+  for (const float x : test_angles()) {
+    if (dmath::abs(x) > 100.0f) continue;  // the series thresholds are what matters here
+    float s, c;
+    lanes::sincos(x, s, c);
+    ASSERT_EQ(bits(lanes::sinc(x, s)), bits(detail::sinc(x))) << x;
+    ASSERT_EQ(bits(lanes::one_minus_cos_over_sq(x, c)), bits(detail::one_minus_cos_over_sq(x))) << x;
+  }
+}
+
+TEST(LaneMath, RotationAndInteractionGiveTheEigenBits) {
+  std::mt19937 gen(11);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  // theta from 0 through both thresholds (0.02, 0.08) to pi, random axes.
+  const float thetas[] = {0.0f, 1e-6f, 0.0199999f, 0.02f, 0.05f, 0.0799999f, 0.08f, 0.3f, 1.0f, 2.5f, 3.14159f};
+  for (int i = 0; i < 3000; ++i) {
+    const Vec3<float> axis = Vec3<float>(u(gen), u(gen), u(gen)).normalized();
+    const float theta = i < 1100 ? thetas[i % 11] : 3.2f * 0.5f * (u(gen) + 1.0f);
+    const Vec3<float> tu = theta * axis;
+    const Vec3<float> lin(u(gen), u(gen), u(gen)), ang(u(gen), u(gen), u(gen));
+    float R[3][3], Lt[3][3];
+    lanes::thetau_rotation_and_interaction(tu(0), tu(1), tu(2), R, Lt);
+    const Mat3<float> R_ref = rotation_from_thetau(tu), L_ref = interaction_thetau(tu);
+    const Vec3<float> Rv = R_ref * lin, Lw = L_ref * ang;
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) {
+        ASSERT_EQ(bits(R[r][c]), bits(R_ref(r, c))) << theta << " " << r << c;
+        ASSERT_EQ(bits(Lt[r][c]), bits(L_ref(r, c))) << theta << " " << r << c;
+      }
+      ASSERT_EQ(bits(lanes::dot3(R[r], lin(0), lin(1), lin(2))), bits(Rv(r))) << theta;
+      ASSERT_EQ(bits(lanes::dot3(Lt[r], ang(0), ang(1), ang(2))), bits(Lw(r))) << theta;
+    }
+  }
+}
+
+TEST(LaneMath, ExpGivesTheScalarBits) {
+  std::vector<float> xs = {0.0f,
+                           -0.0f,
+                           1e-30f,
+                           -1e-30f,
+                           88.37f,
+                           88.4f,
+                           88.5f,
+                           88.50001f,
+                           89.0f,
+                           -86.9f,
+                           -87.0f,
+                           -87.1f,
+                           -1e4f,
+                           1e4f,
+                           std::numeric_limits<float>::infinity(),
+                           -std::numeric_limits<float>::infinity(),
+                           std::numeric_limits<float>::quiet_NaN()};
+  for (float x = -90.0f; x < 90.0f; x += 0.0037f) xs.push_back(x);
+  for (float x = 88.0f; x < 88.6f; x = std::nextafter(x, 100.0f)) xs.push_back(x);  // k = 127 -> 128
+  for (const float x : xs) {
+    if (dmath::is_nan(x)) {
+      EXPECT_TRUE(dmath::is_nan(lanes::exp(x)));
+      continue;
+    }
+    ASSERT_EQ(bits(lanes::exp(x)), bits(dmath::exp(x))) << x;
+  }
+}
