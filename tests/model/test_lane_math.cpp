@@ -117,8 +117,12 @@ TEST(LaneMath, ExpGivesTheScalarBits) {
                            std::numeric_limits<float>::infinity(),
                            -std::numeric_limits<float>::infinity(),
                            std::numeric_limits<float>::quiet_NaN()};
-  for (float x = -90.0f; x < 90.0f; x += 0.0037f) xs.push_back(x);
-  for (float x = 88.0f; x < 88.6f; x = std::nextafter(x, 100.0f)) xs.push_back(x);  // k = 127 -> 128
+  for (int i = 0; i < 48650; ++i) xs.push_back(-90.0f + 0.0037f * static_cast<float>(i));  // up to 90
+  float near_max = 88.0f;  // every float of [88, 88.6): k goes from 127 to 128
+  while (near_max < 88.6f) {
+    xs.push_back(near_max);
+    near_max = std::nextafter(near_max, 100.0f);
+  }
   for (const float x : xs) {
     if (dmath::is_nan(x)) {
       EXPECT_TRUE(dmath::is_nan(lanes::exp(x)));
