@@ -37,7 +37,7 @@ void reference_step(float (&s)[6], const float (&v)[6], float dt) {
 }
 
 // One lane of the eq. 17 cost, Eigen and dmath.
-float reference_eq17(const PbvsModel<PbvsVisibility::kEq17>& m, const float (&s)[6]) {
+float reference_eq17(const PbvsModel<PbvsVisibility::kEq17>& m, const float (&s)[6], int& points_behind) {
   float sq = 0.0f;
   for (int r = 0; r < 6; ++r) sq += s[r] * s[r];
   const Mat3<float> R = rotation_from_thetau(Vec3<float>(s[3], s[4], s[5]));
@@ -47,6 +47,7 @@ float reference_eq17(const PbvsModel<PbvsVisibility::kEq17>& m, const float (&s)
     const Vec3<float> cdP(m.p_star[3 * i], m.p_star[3 * i + 1], m.p_star[3 * i + 2]);
     const Vec3<float> cP = R.transpose() * (cdP - t);
     const bool behind = !(cP(2) > 0.0f);
+    points_behind += behind;
     const float ax = behind ? 1e3f : dmath::abs(cP(0) / cP(2));
     const float ay = behind ? 1e3f : dmath::abs(cP(1) / cP(2));
     const float ex = m.alpha * (ax - m.x_max), ey = m.alpha * (ay - m.y_max);
@@ -110,7 +111,7 @@ TEST(PbvsLanes, Eq17CostGivesTheScalarBits) {
   PbvsModel<PbvsVisibility::kEq17> m;
   m.set_target(paper_target(), CameraIntrinsics<float>::paper());
   std::mt19937 gen(6);
-  int at_cap = 0, total = 0;
+  int at_cap = 0, total = 0, behind = 0;
   for (int trial = 0; trial < 200; ++trial) {
     float x[6][kL], v[6][kL], q[kL];
     random_lanes(gen, x, v);
@@ -118,7 +119,7 @@ TEST(PbvsLanes, Eq17CostGivesTheScalarBits) {
     for (int l = 0; l < kL; ++l) {
       float s[6];
       for (int c = 0; c < 6; ++c) s[c] = x[c][l];
-      const float ref = reference_eq17(m, s);
+      const float ref = reference_eq17(m, s, behind);
       ASSERT_EQ(bits(q[l]), bits(ref)) << "trial " << trial << " lane " << l;
       at_cap += ref > 1e30f;  // an exponent at its cap of 80: a point behind or far outside
       ++total;
@@ -127,4 +128,5 @@ TEST(PbvsLanes, Eq17CostGivesTheScalarBits) {
   // The draws reach both the barrier's cap and its smooth part.
   EXPECT_GT(at_cap, 0);
   EXPECT_LT(at_cap, total);
+  EXPECT_GT(behind, 0);  // and the branch of a point behind the camera
 }

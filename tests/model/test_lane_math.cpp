@@ -24,7 +24,8 @@ std::uint32_t bits(float x) {
 // Angles around every quadrant boundary k pi/4 up to |x| = 6000, the small-angle
 // thresholds, zeros and subnormals, and uniform draws over the accurate range.
 std::vector<float> test_angles() {
-  std::vector<float> xs = {0.0f, -0.0f, 1e-40f, -1e-40f, 1e-8f, 0.02f, -0.02f, 0.08f, 1e6f, -3e8f, 9.9e8f};
+  std::vector<float> xs = {0.0f,  -0.0f, 1e-40f, -1e-40f, 1e-8f,   0.02f,   -0.02f,
+                           0.08f, 1e6f,  -3e8f,  9.9e8f,  3.29e9f, -3.29e9f};
   for (int k = -7640; k <= 7640; k += 7) {
     float x = static_cast<float>(k) * 0.785398163397448f;
     for (int step = 0; step < 4; ++step) {
@@ -56,7 +57,7 @@ TEST(LaneMath, SinCosGiveTheScalarBits) {
 
 TEST(LaneMath, SinCosAreNaNForNonFiniteAndHugeArguments) {
   for (const float x : {std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity(),
-                        std::numeric_limits<float>::quiet_NaN(), 1e9f, -2e12f, std::numeric_limits<float>::max()}) {
+                        std::numeric_limits<float>::quiet_NaN(), 3.3e9f, -2e12f, std::numeric_limits<float>::max()}) {
     float s = 0.0f, c = 0.0f;
     lanes::sincos(x, s, c);
     EXPECT_TRUE(dmath::is_nan(s)) << x;
@@ -80,8 +81,11 @@ TEST(LaneMath, RotationAndInteractionGiveTheEigenBits) {
   // theta from 0 through both thresholds (0.02, 0.08) to pi, random axes.
   const float thetas[] = {0.0f, 1e-6f, 0.0199999f, 0.02f, 0.05f, 0.0799999f, 0.08f, 0.3f, 1.0f, 2.5f, 3.14159f};
   for (int i = 0; i < 3000; ++i) {
-    const Vec3<float> axis = Vec3<float>(u(gen), u(gen), u(gen)).normalized();
-    const float theta = i < 1100 ? thetas[i % 11] : 3.2f * 0.5f * (u(gen) + 1.0f);
+    // Axis-aligned below 1100 (then |tu| is theta exactly, so the thresholds are hit),
+    // random axes and theta up to 7 rad (every quadrant of theta and theta/2) above.
+    const Vec3<float> axis = i < 1100 ? Vec3<float>(Vec3<float>::Unit(i % 3))
+                                      : Vec3<float>(Vec3<float>(u(gen), u(gen), u(gen)).normalized());
+    const float theta = i < 1100 ? thetas[i % 11] : 3.5f * (u(gen) + 1.0f);
     const Vec3<float> tu = theta * axis;
     const Vec3<float> lin(u(gen), u(gen), u(gen)), ang(u(gen), u(gen), u(gen));
     float R[3][3], Lt[3][3];
@@ -102,8 +106,8 @@ TEST(LaneMath, RotationAndInteractionGiveTheEigenBits) {
 TEST(LaneMath, ExpGivesTheScalarBits) {
   std::vector<float> xs = {0.0f,
                            -0.0f,
-                           1e-30f,
-                           -1e-30f,
+                           1e-40f,
+                           -1e-40f,
                            88.37f,
                            88.4f,
                            88.5f,
@@ -129,5 +133,24 @@ TEST(LaneMath, ExpGivesTheScalarBits) {
       continue;
     }
     ASSERT_EQ(bits(lanes::exp(x)), bits(dmath::exp(x))) << x;
+  }
+}
+
+// round_to_int is now bit operations; the former expression is the reference.
+template <class T>
+int round_to_int_reference(T x) {
+  return static_cast<int>(x < T(0) ? x - T(0.5) : x + T(0.5));
+}
+
+TEST(LaneMath, RoundToIntEqualsTheBranchyForm) {
+  std::vector<float> xs = {0.0f,         -0.0f,      0.5f,        -0.5f,  1.5f,    -1.5f,  0.49999997f,
+                           -0.49999997f, 8388609.0f, -8388609.0f, 2.1e9f, -2.1e9f, 1e-40f, -1e-40f};
+  std::mt19937 gen(3);
+  std::uniform_real_distribution<float> u(-1e4f, 1e4f);
+  for (int i = 0; i < 100000; ++i) xs.push_back(i % 2 ? u(gen) : 0.5f * static_cast<float>(i - 50000));
+  for (const float x : xs) {
+    ASSERT_EQ(dmath::detail::round_to_int(x), round_to_int_reference(x)) << x;
+    const double d = static_cast<double>(x) * 1.0000001;
+    ASSERT_EQ(dmath::detail::round_to_int(d), round_to_int_reference(d)) << d;
   }
 }

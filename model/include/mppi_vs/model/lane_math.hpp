@@ -5,7 +5,8 @@
 // call per lane keeps the loop scalar. Each function performs the IEEE
 // operations of its scalar counterpart in the same order (it calls the same
 // kernels and series), so it returns the same bits wherever that one is
-// defined; tests/model/test_lane_math.cpp checks it against the scalar code.
+// defined (NaN for NaN, not necessarily the same NaN payload);
+// tests/model/test_lane_math.cpp checks it against the scalar code.
 #pragma once
 
 #include <cstdint>
@@ -27,13 +28,15 @@ inline float select(std::uint32_t m, float a, float b) {
 inline float flip_sign(float a, std::uint32_t sign_bit) {
   return dmath::detail::from_bits<float>(dmath::detail::to_bits(a) ^ sign_bit);
 }
+/// |a| with the sign bit cleared: unlike dmath::abs, abs(-0) = +0; only used
+/// where that makes no difference (comparisons, or a - b with b != 0).
 inline float abs(float a) { return dmath::detail::from_bits<float>(dmath::detail::to_bits(a) & 0x7FFFFFFFu); }
 
 /// s = dmath::sin(x), c = dmath::cos(x) [x in rad], bit for bit, for
-/// |x| < 1e9; NaN beyond and for a non-finite x (there the scalar reduction
-/// would overflow an int).
+/// |x| < 3.3e9 (dmath's accurate range is |x| < 6000); NaN beyond and for a
+/// non-finite x, where the scalar reduction's x 2/pi would overflow an int (UB).
 inline void sincos(float x, float& s, float& c) {
-  const std::uint32_t in_range = mask(abs(x) < 1e9f);  // false for NaN
+  const std::uint32_t in_range = mask(abs(x) < 3.3e9f);  // false for NaN
   float r = 0.0f;
   const int q = dmath::detail::reduce_pio2(select(in_range, x, 0.0f), r);
   const float sk = dmath::detail::sin_kernel(r), ck = dmath::detail::cos_kernel(r);
@@ -46,6 +49,8 @@ inline void sincos(float x, float& s, float& c) {
 }
 
 /// dmath::exp(x), bit for bit, for every float x (NaN, infinities included).
+/// dmath::exp's k < -126 branch is unreachable in float (x >= -87 gives
+/// k >= -126), so it has no counterpart here.
 inline float exp(float x) {
   const std::uint32_t nan = mask(!(x == x));  // NOLINT(misc-redundant-expression): the NaN test
   const std::uint32_t over = mask(x > dmath::detail::kExpMaxArg<float>);
