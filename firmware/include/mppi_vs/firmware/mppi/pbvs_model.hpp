@@ -92,13 +92,14 @@ struct PbvsModel {
     for (int l = 0; l < L; ++l) {
       float R[3][3], L_unused[3][3];  // the interaction rows are dead code here, dropped by the compiler
       lanes::thetau_rotation_and_interaction(x[3][l], x[4][l], x[5][l], R, L_unused);
+      // R^T's rows are R's columns.
+      const float R_col0[3] = {R[0][0], R[1][0], R[2][0]}, R_col1[3] = {R[0][1], R[1][1], R[2][1]},
+                  R_col2[3] = {R[0][2], R[1][2], R[2][2]};
       float barrier = 0.0f;
 #pragma GCC unroll 4  // straight-line lane body: the loop over lanes is the one to vectorize
       for (int i = 0; i < kNumPoints; ++i) {
-        // cP = c*R_c^T (c*P - c*t_c): cMc* = (c*Mc)^-1, R^T's rows are R's columns.
+        // cP = c*R_c^T (c*P - c*t_c): cMc* = (c*Mc)^-1.
         const float d0 = p_star[3 * i] - x[0][l], d1 = p_star[3 * i + 1] - x[1][l], d2 = p_star[3 * i + 2] - x[2][l];
-        const float R_col0[3] = {R[0][0], R[1][0], R[2][0]}, R_col1[3] = {R[0][1], R[1][1], R[2][1]},
-                    R_col2[3] = {R[0][2], R[1][2], R[2][2]};
         const float X = lanes::dot3(R_col0, d0, d1, d2), Y = lanes::dot3(R_col1, d0, d1, d2),
                     Z = lanes::dot3(R_col2, d0, d1, d2);
         const std::uint32_t behind = lanes::mask(!(Z > 0.0f));
