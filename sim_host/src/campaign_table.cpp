@@ -114,11 +114,14 @@ std::string campaign_report(const std::vector<CampaignTest>& tests, std::vector<
     all.add(r);
   }
   std::string s = "# MPPI-VS campaign: our Table II beside the paper's\n\n";
-  s += std::to_string(records.size()) + " episodes over " + std::to_string(by_test.size()) + " tests (" +
-       std::to_string(poses_planned) + " poses per test planned). Counts are exclusive: P_out if a point left " +
-       "the image (the robot stops); else success if the final pose meets the R_LM test; else R_JL if the robot " +
-       "stopped on a joint limit; else R_LM. S_rate = " +
-       "N_success / n; the paper's rows are over 120 poses. Convergence times are over the successes.\n\n";
+  s +=
+      std::to_string(records.size()) + " episodes over " + std::to_string(by_test.size()) + " tests (" +
+      std::to_string(poses_planned) + " poses per test planned). Counts are exclusive: P_out if a point left " +
+      "the image (the robot stops); else success if the final pose meets the R_LM test; else R_JL if the robot " +
+      "stopped on a joint limit; else R_LM. S_rate = " +
+      "N_success / n; the paper's rows are over 120 poses. Convergence times (the first time the error is below 0.6 px "
+      "for the image-based schemes, 3 mm otherwise) are over the successes that have one: a success whose final pose "
+      "meets the R_LM test without its error ever reaching the threshold has none.\n\n";
   s += test_rows(tests, by_test);
   s += extra_flags_note(records);
   s += "\n## Convergence time per scheme (successful episodes)\n\n" + scheme_rows(by_scheme);
