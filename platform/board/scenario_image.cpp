@@ -5,13 +5,15 @@
 // the hash is the host's, 1 if not, 2 if a step failed.
 //
 // MPPI_VS_IMAGE_PAPER selects the paper's configuration (2000 x 175),
-// MPPI_VS_IMAGE_JOINT_TERM the embedded one with the joint-limit term;
-// otherwise the embedded one.
+// MPPI_VS_IMAGE_JOINT_TERM the embedded one with the joint-limit term,
+// MPPI_VS_IMAGE_SWEEP the scheme sweep (every other MPPI model, one after
+// the other, scheme_sweep.hpp); otherwise the embedded one.
 #include <cinttypes>
 #include <cstdio>
 
 #include "mppi_vs/platform/board/systick_clock.hpp"
 #include "mppi_vs/platform/scenario/configs.hpp"
+#include "mppi_vs/platform/scenario/scheme_sweep.hpp"
 #include "mppi_vs/platform/scenario/task113.inc"
 
 extern "C" std::uint32_t __heap_end;  // bottom of the stack region (picolibc's linker script)
@@ -40,7 +42,9 @@ constexpr bool kJointTerm = false;
 #endif
 
 constexpr std::uint32_t kPaint = 0xC0FFEE11u;
+#if !defined(MPPI_VS_IMAGE_SWEEP)
 Controller g_controller;  // static storage: the whole workspace is known at link time
+#endif
 
 // Fills the unused stack with a pattern, to measure the high-water mark.
 __attribute__((noinline)) void paint_stack() {
@@ -67,6 +71,47 @@ double ticks_per_instruction(platform::SysTickClock& clock) {
 
 extern "C" std::uint32_t __stack;
 
+#if defined(MPPI_VS_IMAGE_SWEEP)
+namespace {
+template <class Model>
+scenario::SweepController<Model> g_sweep;  // static storage, one controller per model
+
+unsigned sweep_sizeof(scenario::SweepScheme s) {
+  return scenario::with_sweep_model(s, kTask113Target, [](const auto& m, const mppi::MppiParams&) {
+    return static_cast<unsigned>(sizeof(g_sweep<std::decay_t<decltype(m)>>));
+  });
+}
+}  // namespace
+
+int main() {
+  paint_stack();
+  platform::SysTickClock clock;
+  clock.start();
+  const double tpi = ticks_per_instruction(clock);
+  const double instr_per_tick = tpi > 0.0 ? 1.0 / tpi : 0.0;
+  int failed = 0;
+  for (int i = 0; i < scenario::kSweepSchemes; ++i) {
+    const auto s = static_cast<scenario::SweepScheme>(i);
+    const scenario::ReplayResult r =
+        scenario::with_sweep_model(s, kTask113Target, [&](const auto& m, const mppi::MppiParams& p) {
+          using Model = std::decay_t<decltype(m)>;
+          return scenario::replay_sweep_model(g_sweep<Model>, m, p, kTask113, kTask113Steps,
+                                              [&] { return clock.now_ticks(); });
+        });
+    const bool match = r.status == Status::kOk && r.hash == kTask113HashSweep[i];
+    failed += !match;
+    std::printf("scheme=%s steps=%d status=%s instructions_per_step mean=%.0f max=%.0f sizeof_controller=%u\n",
+                scenario::sweep_name(s), r.steps, to_string(r.status),
+                static_cast<double>(r.total_ticks) / r.steps * instr_per_tick,
+                static_cast<double>(r.max_step_ticks) * instr_per_tick, sweep_sizeof(s));
+    std::printf("hash %s=%016" PRIx64 " expected=%016" PRIx64 " %s\n", scenario::sweep_name(s), r.hash,
+                kTask113HashSweep[i], match ? "MATCH" : "MISMATCH");
+  }
+  std::printf("stack_high_water=%" PRIu32 "\n",
+              stack_high_water(static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(&__stack))));
+  return failed == 0 ? 0 : 1;
+}
+#else
 int main() {
   paint_stack();
   platform::SysTickClock clock;
@@ -91,3 +136,4 @@ int main() {
   if (r.status != Status::kOk) return 2;
   return r.hash == kExpectedHash ? 0 : 1;
 }
+#endif

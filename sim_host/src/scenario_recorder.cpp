@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "mppi_vs/platform/scenario/scheme_sweep.hpp"
 #include "mppi_vs/sim/camera_sim.hpp"
 #include "mppi_vs/sim/robot_sim.hpp"
 
@@ -52,6 +53,17 @@ std::uint64_t host_hash(const RecordedScenario& rec, int n, bool joint_term = fa
   return scenario::replay(
              *c, rec.steps.data(), n, [] { return std::uint64_t{0}; }, joint_term ? &q : nullptr)
       .hash;
+}
+
+// The host hash of one model of the scheme sweep (scheme_sweep.hpp).
+std::uint64_t host_sweep_hash(const RecordedScenario& rec, scenario::SweepScheme s, int n) {
+  return scenario::with_sweep_model(s, rec.target, [&](const auto& m, const mppi::MppiParams& p) {
+    using Model = std::decay_t<decltype(m)>;
+    auto c = std::make_unique<scenario::SweepController<Model>>();
+    const scenario::ReplayResult r =
+        scenario::replay_sweep_model(*c, m, p, rec.steps.data(), n, [] { return std::uint64_t{0}; });
+    return r.status == Status::kOk ? r.hash : std::uint64_t{0};
+  });
 }
 
 }  // namespace
@@ -126,6 +138,17 @@ std::string task113_scenario_source() {
   std::snprintf(buf, sizeof buf, "inline constexpr unsigned long long kTask113HashJointTerm = 0x%016llxull;\n",
                 static_cast<unsigned long long>(host_hash<scenario::EmbeddedController>(rec, kScenarioSteps, true)));
   s += buf;
+  s += "// The scheme sweep (scheme_sweep.hpp), in SweepScheme order; 0 for a replay that failed.\n"
+       "inline constexpr unsigned long long kTask113HashSweep[" +
+       std::to_string(scenario::kSweepSchemes) + "] = {\n";
+  for (int i = 0; i < scenario::kSweepSchemes; ++i) {
+    std::snprintf(
+        buf, sizeof buf, "    0x%016llxull,  // %s\n",
+        static_cast<unsigned long long>(host_sweep_hash(rec, static_cast<scenario::SweepScheme>(i), kScenarioSteps)),
+        scenario::sweep_name(static_cast<scenario::SweepScheme>(i)));
+    s += buf;
+  }
+  s += "};\n";
   return s;
 }
 

@@ -1,13 +1,17 @@
 // The built-in scenario replayed on this target gives the hashes the host
-// (x86-64) computed when the table was generated (three configurations). Run on x86-64 and under
-// qemu-aarch64; the Cortex-M7 image checks the same hashes on the board.
+// (x86-64) computed when the table was generated (three configurations of
+// CASE #0 and the sweep over the other models). Run on x86-64 and under
+// qemu-aarch64; the Cortex-M7 image checks the CASE #0 hashes on the board.
 #include <gtest/gtest.h>
 
 #include <cinttypes>
 #include <cstdio>
 #include <memory>
+#include <set>
+#include <type_traits>
 
 #include "mppi_vs/platform/scenario/configs.hpp"
+#include "mppi_vs/platform/scenario/scheme_sweep.hpp"
 #include "mppi_vs/platform/scenario/task113.inc"
 
 using namespace mppi_vs;
@@ -45,6 +49,31 @@ TEST(Scenario, JointTermConfigurationMatchesHostHash) {
   std::printf("hash joint_term=%016" PRIx64 "\n", h);
   EXPECT_EQ(h, kTask113HashJointTerm);
   EXPECT_NE(h, kTask113HashEmbedded);
+}
+
+// Every other MPPI model (IBVS CASE #1-#3, 3DVS, PBVS with each visibility
+// variant) replayed on this target gives the host's bits: their lane kernels
+// are vectorized differently on each architecture. The hashes must differ
+// from each other and from CASE #0's, so that no model is hashing a constant.
+// When the sweep was added, the table's hashes were also computed with the
+// scalar IBVS CASE #2/#3 and PBVS kernels of a1b8f70 (before they were
+// vectorized): the same values.
+TEST(Scenario, EverySchemeMatchesHostHash) {
+  std::set<std::uint64_t> seen = {kTask113HashEmbedded};
+  for (int i = 0; i < scenario::kSweepSchemes; ++i) {
+    const auto s = static_cast<scenario::SweepScheme>(i);
+    const scenario::ReplayResult r =
+        scenario::with_sweep_model(s, kTask113Target, [](const auto& m, const mppi::MppiParams& p) {
+          using Model = std::decay_t<decltype(m)>;
+          auto c = std::make_unique<scenario::SweepController<Model>>();
+          return scenario::replay_sweep_model(*c, m, p, kTask113, kTask113Steps, [] { return std::uint64_t{0}; });
+        });
+    std::printf("hash %s=%016" PRIx64 "\n", scenario::sweep_name(s), r.hash);
+    EXPECT_EQ(r.status, Status::kOk) << scenario::sweep_name(s);
+    EXPECT_EQ(r.steps, kTask113Steps);
+    EXPECT_EQ(r.hash, kTask113HashSweep[i]) << scenario::sweep_name(s);
+    EXPECT_TRUE(seen.insert(r.hash).second) << scenario::sweep_name(s) << " repeats another model's hash";
+  }
 }
 
 TEST(Scenario, HashSeesEveryBit) {

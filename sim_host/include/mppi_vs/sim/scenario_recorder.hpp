@@ -23,7 +23,8 @@ inline constexpr int kScenarioSteps = 50;
 inline constexpr int kScenarioPaperSteps = 5;
 
 /// The include file of the scenario: the table, and the host's hashes of the
-/// commands replayed at both configurations.
+/// commands replayed at both configurations, with the joint-limit term, and
+/// with each model of the scheme sweep (scenario/scheme_sweep.hpp).
 std::string task113_scenario_source();
 
 }  // namespace mppi_vs::sim

@@ -3,12 +3,24 @@
 // first frame, step per frame, observe_applied_twist from odometry).
 #pragma once
 
+#include <type_traits>
+#include <utility>
+
 #include "mppi_vs/firmware/depth_estimator.hpp"
 #include "mppi_vs/firmware/feature_frame.hpp"
 #include "mppi_vs/firmware/mppi/core.hpp"
 #include "mppi_vs/model/afma6.hpp"
 
 namespace mppi_vs::mppi {
+
+namespace detail {
+/// Whether a model has the joint-limit term (IbvsModel's joint_limits, q_lo, q_hi, kNoReading).
+template <class M, class = void>
+struct HasJointTerm : std::false_type {};
+template <class M>
+struct HasJointTerm<M, std::void_t<decltype(M::kNoReading), decltype(std::declval<const M&>().joint_limits)>>
+    : std::true_type {};
+}  // namespace detail
 
 template <class Model, int K, int T, int W = 1>
 class MppiController {
@@ -67,13 +79,31 @@ class MppiController {
   /// this period (the encoders), before step(). Computes the twist-to-joint-
   /// rate map q_dot = pinv(eJe(q)) eVc v_c there in double (the Cortex-M7's
   /// FPU has double) and hands q and the map, rounded to float, to the model.
-  /// kOk and nothing done when the term is off. A non-finite q
+  /// kOk and nothing done when the term is off or the model has none (so
+  /// that one control loop serves every scheme). A non-finite q
   /// (kNonFiniteInput) or one more than kJointSlack beyond the term's bounds
   /// (kJointOutOfRange: an encoder error) leaves NaN joints in the model, so
   /// the next step() is refused (zero velocity) until a good reading comes.
   /// A template so that explicit instantiations for other models skip it.
   template <class M = Model>
   Status observe_joints(const afma6::Joints<double>& q) {
+    if constexpr (!detail::HasJointTerm<M>::value) {
+      static_cast<void>(q);
+      return Status::kOk;
+    } else {
+      return observe_joints_of<M>(q);
+    }
+  }
+  /// How far beyond the joint term's bounds a reading may lie [m, rad]: the
+  /// bounds are the limits less a margin, and a robot on its limit is inside.
+  static constexpr double kJointSlack = 0.1;
+
+  const Core& core() const { return core_; }
+  const DepthEstimator<float>& depth() const { return depth_; }
+
+ private:
+  template <class M>
+  Status observe_joints_of(const afma6::Joints<double>& q) {
     const M& m = core_.model();
     if (!m.joint_limits) return Status::kOk;
     Status s = q.allFinite() ? Status::kOk : Status::kNonFiniteInput;
@@ -88,14 +118,7 @@ class MppiController {
     core_.set_model_joints(q.cast<float>(), afma6::qdot_of_camera_twist<double>(q).cast<float>());
     return Status::kOk;
   }
-  /// How far beyond the joint term's bounds a reading may lie [m, rad]: the
-  /// bounds are the limits less a margin, and a robot on its limit is inside.
-  static constexpr double kJointSlack = 0.1;
 
-  const Core& core() const { return core_; }
-  const DepthEstimator<float>& depth() const { return depth_; }
-
- private:
   Core core_;
   DepthEstimator<float> depth_;
   CameraIntrinsics<float> cam_hat_;

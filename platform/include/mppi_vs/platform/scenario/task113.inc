@@ -264,3 +264,13 @@ inline const mppi_vs::scenario::Step kTask113[50] = {
 inline constexpr unsigned long long kTask113HashEmbedded = 0x77d8d2d20a025c2cull;
 inline constexpr unsigned long long kTask113HashPaper = 0xadb10a6bd7ba10cfull;
 inline constexpr unsigned long long kTask113HashJointTerm = 0xab3b303e49ce153full;
+// The scheme sweep (scheme_sweep.hpp), in SweepScheme order; 0 for a replay that failed.
+inline constexpr unsigned long long kTask113HashSweep[7] = {
+    0x1c770caee9e4b354ull,  // ibvs_case1
+    0x909953743d45460cull,  // ibvs_case2
+    0x744f5e6b5a83e4f7ull,  // ibvs_case3
+    0x614352be1e76171dull,  // 3dvs
+    0x97bdb6dedfccd8d6ull,  // pbvs_none
+    0xda7231785237bd59ull,  // pbvs_eq17
+    0x074b98c4483231bfull,  // pbvs_eq18
+};
