@@ -1,7 +1,5 @@
 // The MPPI controllers for every compiled (K, T): one template, instantiated
 // for the configurations of the paper's tests and the embedded one.
-#include <type_traits>
-
 #include "mppi_vs/firmware/mppi/controller.hpp"
 #include "mppi_vs/firmware/mppi/ibvs_model.hpp"
 #include "mppi_vs/platform/host/thread_pool.hpp"
@@ -23,10 +21,7 @@ struct MppiHostController final : HostController {
     return law.step(f, v, pool, d);
   }
   void observe_applied_twist(const Vec6<float>& v) override { law.observe_applied_twist(v); }
-  Status observe_joints(const afma6::Joints<double>& q) override {
-    if constexpr (std::is_same_v<Model, mppi::IbvsModel>) return law.observe_joints(q);
-    return Status::kOk;
-  }
+  Status observe_joints(const afma6::Joints<double>& q) override { return law.observe_joints(q); }
   double effective_samples() const override { return static_cast<double>(law.core().stats().effective_samples); }
 };
 
