@@ -5,19 +5,22 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 filter='Scenario.*Configuration*:Scenario.EverySchemeMatchesHostHash'
-host=$(build/host-release/tests/test_platform --gtest_filter="$filter" | grep '^hash ')
-a64=$(qemu-aarch64 -L /usr/aarch64-linux-gnu build/aarch64/tests/test_platform --gtest_filter="$filter" | grep '^hash ')
+# A target that fails or prints nothing leaves its hashes empty: the comparison
+# below then reports DIFFERENT, after printing what the others gave.
+host=$(build/host-release/tests/test_platform --gtest_filter="$filter" | grep '^hash ' || true)
+a64=$(qemu-aarch64 -L /usr/aarch64-linux-gnu build/aarch64/tests/test_platform --gtest_filter="$filter" |
+  grep '^hash ' || true)
 qemu_m7() {
   timeout 120 qemu-system-arm -M mps2-an500 -nographic -semihosting-config enable=on,target=native \
     -icount shift=0,align=off,sleep=off -kernel "build/m7/platform/board/mppi_vs_image_$1.elf" 2>&1
 }
 m7=""
 for img in embedded paper joint_term; do
-  h=$(qemu_m7 "$img" | sed -n 's/^hash=\([0-9a-f]*\) .*/\1/p')
+  h=$(qemu_m7 "$img" | sed -n 's/^hash=\([0-9a-f]*\) .*/\1/p' || true)
   m7+="hash $img=$h"$'\n'
 done
 # The scheme sweep image prints one "hash NAME=H expected=..." line per model.
-m7+=$(qemu_m7 sweep | sed -n 's/^hash \([a-z0-9_]*\)=\([0-9a-f]*\) .*/hash \1=\2/p')$'\n'
+m7+=$(qemu_m7 sweep | sed -n 's/^hash \([a-z0-9_]*\)=\([0-9a-f]*\) .*/hash \1=\2/p' || true)$'\n'
 echo "x86-64:";  echo "$host"
 echo "aarch64:"; echo "$a64"
 echo "cortex-m7:"; printf '%s' "$m7"

@@ -7,9 +7,12 @@
 // MPPI_VS_IMAGE_PAPER selects the paper's configuration (2000 x 175),
 // MPPI_VS_IMAGE_JOINT_TERM the embedded one with the joint-limit term,
 // MPPI_VS_IMAGE_SWEEP the scheme sweep (every other MPPI model, one after
-// the other, scheme_sweep.hpp); otherwise the embedded one.
+// the other, scheme_sweep.hpp: exit 0 if every hash is the host's, else 1);
+// otherwise the embedded one.
 #include <cinttypes>
 #include <cstdio>
+#include <iterator>
+#include <type_traits>
 
 #include "mppi_vs/platform/board/systick_clock.hpp"
 #include "mppi_vs/platform/scenario/configs.hpp"
@@ -21,7 +24,9 @@ extern "C" std::uint32_t __heap_end;  // bottom of the stack region (picolibc's 
 namespace {
 using namespace mppi_vs;
 
-#if defined(MPPI_VS_IMAGE_PAPER)
+#if defined(MPPI_VS_IMAGE_SWEEP)
+// One controller per model type, below.
+#elif defined(MPPI_VS_IMAGE_PAPER)
 using Controller = scenario::PaperController;
 constexpr int kSteps = kTask113PaperSteps;
 constexpr std::uint64_t kExpectedHash = kTask113HashPaper;
@@ -74,7 +79,8 @@ extern "C" std::uint32_t __stack;
 #if defined(MPPI_VS_IMAGE_SWEEP)
 namespace {
 template <class Model>
-scenario::SweepController<Model> g_sweep;  // static storage, one controller per model
+scenario::SweepController<Model> g_sweep;  // static storage, one controller per model type
+static_assert(std::size(kTask113HashSweep) == scenario::kSweepSchemes, "regenerate task113.inc");
 
 unsigned sweep_sizeof(scenario::SweepScheme s) {
   return scenario::with_sweep_model(s, kTask113Target, [](const auto& m, const mppi::MppiParams&) {

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <memory>
+#include <type_traits>
 
 #include "mppi_vs/platform/scenario/scheme_sweep.hpp"
 #include "mppi_vs/sim/camera_sim.hpp"

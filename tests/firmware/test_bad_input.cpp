@@ -12,7 +12,9 @@
 #include "mppi_vs/firmware/control_loop.hpp"
 #include "mppi_vs/firmware/mppi/controller.hpp"
 #include "mppi_vs/firmware/mppi/ibvs_model.hpp"
+#include "mppi_vs/firmware/mppi/pbvs_model.hpp"
 #include "mppi_vs/model/afma6.hpp"
+#include "mppi_vs/model/scene.hpp"
 #include "mppi_vs/platform/ports.hpp"
 #include "test_support.hpp"
 
@@ -256,6 +258,31 @@ TEST(BadInput, JointTermStepsNeedAGoodJointReading) {
     EXPECT_EQ(c.step(f, v), on ? Status::kNonFiniteInput : Status::kOk) << on;
     EXPECT_EQ(v.norm() == 0.0f, on) << on;
   }
+}
+
+// A model without the joint-limit term (here MPPI-PBVS, eq. 17) ignores the
+// encoder port's readings, even a NaN one, so that one control loop serves
+// every scheme: kOk, and the same command as with no reading at all.
+TEST(BadInput, ModelsWithoutTheJointTermIgnoreJointReadings) {
+  using PbvsController = MppiController<PbvsModel<PbvsVisibility::kEq17>, 32, 20>;
+  const auto cam = CameraIntrinsics<float>::paper();
+  PbvsModel<PbvsVisibility::kEq17> m;
+  m.set_target(test::target_at(paper_desired_pose_1<double>()), cam);
+  MppiParams p;
+  p.lambda = 1e-3f;  // Table I for MPPI-PBVS
+  PbvsController plain, read;
+  ASSERT_EQ(plain.configure(p, m, cam), Status::kOk);
+  ASSERT_EQ(read.configure(p, m, cam), Status::kOk);
+  const FeatureFrame<float> f = test::frame_at(kStart);
+  ASSERT_EQ(plain.reset(f), Status::kOk);
+  ASSERT_EQ(read.reset(f), Status::kOk);
+  EXPECT_EQ(read.observe_joints(afma6::Joints<double>::Constant(std::numeric_limits<double>::quiet_NaN())),
+            Status::kOk);
+  Vec6<float> v_plain, v_read;
+  ASSERT_EQ(plain.step(f, v_plain), Status::kOk);
+  ASSERT_EQ(read.step(f, v_read), Status::kOk);
+  EXPECT_GT(v_plain.norm(), 0.0f);
+  EXPECT_EQ(v_read, v_plain);
 }
 
 TEST(Deadline, SlowClockGivesTheShiftedPlanThenZeroAndKeepsThePeriod) {

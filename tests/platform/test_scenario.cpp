@@ -1,11 +1,12 @@
 // The built-in scenario replayed on this target gives the hashes the host
 // (x86-64) computed when the table was generated (three configurations of
 // CASE #0 and the sweep over the other models). Run on x86-64 and under
-// qemu-aarch64; the Cortex-M7 image checks the CASE #0 hashes on the board.
+// qemu-aarch64; the Cortex-M7 images check the same hashes on the board.
 #include <gtest/gtest.h>
 
 #include <cinttypes>
 #include <cstdio>
+#include <iterator>
 #include <memory>
 #include <set>
 #include <type_traits>
@@ -59,6 +60,7 @@ TEST(Scenario, JointTermConfigurationMatchesHostHash) {
 // scalar IBVS CASE #2/#3 and PBVS kernels of a1b8f70 (before they were
 // vectorized): the same values.
 TEST(Scenario, EverySchemeMatchesHostHash) {
+  static_assert(std::size(kTask113HashSweep) == scenario::kSweepSchemes, "regenerate task113.inc");
   std::set<std::uint64_t> seen = {kTask113HashEmbedded};
   for (int i = 0; i < scenario::kSweepSchemes; ++i) {
     const auto s = static_cast<scenario::SweepScheme>(i);

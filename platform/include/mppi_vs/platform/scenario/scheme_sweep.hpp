@@ -8,6 +8,8 @@
 // way, the M7 not at all).
 #pragma once
 
+#include <type_traits>
+
 #include "mppi_vs/firmware/mppi/dvs3d_model.hpp"
 #include "mppi_vs/firmware/mppi/pbvs_model.hpp"
 #include "mppi_vs/platform/scenario/configs.hpp"
@@ -42,7 +44,9 @@ auto with_sweep_model(SweepScheme s, const Target& target, F&& f) {
     case SweepScheme::kIbvsCase2:
     case SweepScheme::kIbvsCase3: {
       mppi::IbvsModel m;
-      m.l_case = static_cast<InteractionCase>(static_cast<int>(s) + 1);
+      m.l_case = s == SweepScheme::kIbvsCase1   ? InteractionCase::kCurrentDesiredDepth
+                 : s == SweepScheme::kIbvsCase2 ? InteractionCase::kDesired
+                                                : InteractionCase::kMean;
       m.cam_hat = cam;
       m.set_target(t);
       return f(m, p);
@@ -65,7 +69,8 @@ auto with_sweep_model(SweepScheme s, const Target& target, F&& f) {
       p.lambda = 1e-3f;
       return f(m, p);
     }
-    default: {
+    case SweepScheme::kPbvsEq18:
+    default: {  // and an out-of-range value (sweep_name gives "?")
       mppi::PbvsModel<mppi::PbvsVisibility::kEq18> m;
       m.set_target(t, cam);
       p.lambda = 1e-3f;
