@@ -84,14 +84,26 @@ class MppiController {
   /// (kNonFiniteInput) or one more than kJointSlack beyond the term's bounds
   /// (kJointOutOfRange: an encoder error) leaves NaN joints in the model, so
   /// the next step() is refused (zero velocity) until a good reading comes.
-  /// A template so that explicit instantiations for other models skip it.
-  template <class M = Model>
+  /// The discarded branch is not instantiated (the condition depends on
+  /// Model), so the explicit instantiations for other models compile.
   Status observe_joints(const afma6::Joints<double>& q) {
-    if constexpr (!detail::HasJointTerm<M>::value) {
+    if constexpr (!detail::HasJointTerm<Model>::value) {
       static_cast<void>(q);
       return Status::kOk;
     } else {
-      return observe_joints_of<M>(q);
+      const Model& m = core_.model();
+      if (!m.joint_limits) return Status::kOk;
+      Status s = q.allFinite() ? Status::kOk : Status::kNonFiniteInput;
+      for (int j = 0; j < 6 && s == Status::kOk; ++j)
+        if (!(q(j) >= static_cast<double>(m.q_lo[j]) - kJointSlack &&
+              q(j) <= static_cast<double>(m.q_hi[j]) + kJointSlack))
+          s = Status::kJointOutOfRange;
+      if (s != Status::kOk) {
+        core_.set_model_joints(Vec6<float>::Constant(Model::kNoReading), Mat6<float>::Zero());
+        return s;
+      }
+      core_.set_model_joints(q.cast<float>(), afma6::qdot_of_camera_twist<double>(q).cast<float>());
+      return Status::kOk;
     }
   }
   /// How far beyond the joint term's bounds a reading may lie [m, rad]: the
@@ -102,23 +114,6 @@ class MppiController {
   const DepthEstimator<float>& depth() const { return depth_; }
 
  private:
-  template <class M>
-  Status observe_joints_of(const afma6::Joints<double>& q) {
-    const M& m = core_.model();
-    if (!m.joint_limits) return Status::kOk;
-    Status s = q.allFinite() ? Status::kOk : Status::kNonFiniteInput;
-    for (int j = 0; j < 6 && s == Status::kOk; ++j)
-      if (!(q(j) >= static_cast<double>(m.q_lo[j]) - kJointSlack &&
-            q(j) <= static_cast<double>(m.q_hi[j]) + kJointSlack))
-        s = Status::kJointOutOfRange;
-    if (s != Status::kOk) {
-      core_.set_model_joints(Vec6<float>::Constant(M::kNoReading), Mat6<float>::Zero());
-      return s;
-    }
-    core_.set_model_joints(q.cast<float>(), afma6::qdot_of_camera_twist<double>(q).cast<float>());
-    return Status::kOk;
-  }
-
   Core core_;
   DepthEstimator<float> depth_;
   CameraIntrinsics<float> cam_hat_;
