@@ -17,7 +17,7 @@ raw=$(mktemp)
 trap 'rm -f "$raw"' EXIT
 # GCC-only warning flags in the database are unknown to clang: not an error here.
 status=0
-printf '%s\n' "${files[@]}" | xargs -P "$jobs" -n 4 clang-tidy -p "$db" --quiet \
+printf '%s\n' "${files[@]}" | xargs -P "$jobs" -n 1 clang-tidy -p "$db" --quiet \
   --extra-arg=-Wno-unknown-warning-option >"$raw" 2>&1 || status=$?
 # Drop clang-tidy's own chatter; what is left are findings.
 grep -v -E '^[0-9]+ warnings? (and [0-9]+ errors? )?generated|^Suppressed [0-9]+ warnings|^Use -header-filter' \
