@@ -17,7 +17,7 @@
 namespace mppi_vs::scenario {
 
 enum class SweepScheme : int { kIbvsCase1, kIbvsCase2, kIbvsCase3, kDvs3d, kPbvsNone, kPbvsEq17, kPbvsEq18 };
-inline constexpr int kSweepSchemes = static_cast<int>(SweepScheme::kPbvsEq18) + 1;  // the last one
+inline constexpr int kSweepSchemes = static_cast<int>(SweepScheme::kPbvsEq18) + 1;  // one past the last enumerator
 
 inline const char* sweep_name(SweepScheme s) {
   constexpr const char* kNames[kSweepSchemes] = {"ibvs_case1", "ibvs_case2", "ibvs_case3", "3dvs",
