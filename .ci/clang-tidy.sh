@@ -15,10 +15,17 @@ if [ ${#files[@]} -eq 0 ]; then
 fi
 raw=$(mktemp)
 trap 'rm -f "$raw"' EXIT
-# GCC-only warning flags in the database are unknown to clang: not an error here.
+# The database is GCC's. Its GCC-only warning flags are unknown to clang (not
+# an error here), and clang's -Wconversion implies -Wsign-conversion, which
+# GCC's does not: -Wno-sign-conversion keeps the warning set GCC's, as the
+# clang builds do (cmake/ProjectOptions.cmake). Without it, a file checked
+# without the static analyzer (tests/, bench/) fails on int indices into
+# std::array: with -Werror they are errors, always reported. (With any
+# analyzer check on, clang-tidy 14 reports them as warnings instead, which the
+# Checks filter hides; that is why the whole-analyzer configuration passed.)
 status=0
 printf '%s\n' "${files[@]}" | xargs -P "$jobs" -n 1 clang-tidy -p "$db" --quiet \
-  --extra-arg=-Wno-unknown-warning-option >"$raw" 2>&1 || status=$?
+  --extra-arg=-Wno-unknown-warning-option --extra-arg=-Wno-sign-conversion >"$raw" 2>&1 || status=$?
 # Drop clang-tidy's own chatter; what is left are findings.
 grep -v -E '^[0-9]+ warnings? (and [0-9]+ errors? )?generated|^Suppressed [0-9]+ warnings|^Use -header-filter' \
   "$raw" || true

@@ -159,9 +159,9 @@ void BM_ReferenceMppiIbvs(benchmark::State& state) {
   const auto frame = task113_frame();
   Eigen::VectorXd x0(12);
   for (int i = 0; i < kNumPoints; ++i) {
-    x0(2 * i) = frame.uv[static_cast<std::size_t>(i)](0);
-    x0(2 * i + 1) = frame.uv[static_cast<std::size_t>(i)](1);
-    x0(8 + i) = frame.cP[static_cast<std::size_t>(i)](2);
+    x0(2 * i) = static_cast<double>(frame.uv[static_cast<std::size_t>(i)](0));
+    x0(2 * i + 1) = static_cast<double>(frame.uv[static_cast<std::size_t>(i)](1));
+    x0(8 + i) = static_cast<double>(frame.cP[static_cast<std::size_t>(i)](2));
   }
   for (auto _ : state) benchmark::DoNotOptimize(ref.solve(x0));  // NOLINT(clang-analyzer-deadcode.DeadStores)
   state.SetItemsProcessed(state.iterations() * K * T);

@@ -31,7 +31,7 @@ struct ReferenceMppi {
       : K(k), T(t), params(p), dynamics(std::move(f)), state_cost(std::move(q)), U(Eigen::MatrixXd::Zero(t, 6)) {}
 
   Eigen::VectorXd solve(const Eigen::VectorXd& x0) {
-    const double lambda = params.lambda, dt = params.dt;
+    const double lambda = static_cast<double>(params.lambda), dt = static_cast<double>(params.dt);
     Eigen::VectorXd sigma(6), R(6);
     for (int j = 0; j < 6; ++j) {
       sigma(j) = std::sqrt(static_cast<double>(params.sigma2(j)));

@@ -67,9 +67,9 @@ std::pair<test::ReferenceMppi::Dynamics, test::ReferenceMppi::Cost> reference_ib
 Eigen::VectorXd ibvs_state(const FeatureFrame<float>& f) {
   Eigen::VectorXd x = Eigen::VectorXd::Zero(IbvsModel::kStateDim);  // the joints stay 0: no joint term
   for (int i = 0; i < kNumPoints; ++i) {
-    x(2 * i) = f.uv[static_cast<std::size_t>(i)](0);
-    x(2 * i + 1) = f.uv[static_cast<std::size_t>(i)](1);
-    x(8 + i) = f.cP[static_cast<std::size_t>(i)](2);
+    x(2 * i) = static_cast<double>(f.uv[static_cast<std::size_t>(i)](0));
+    x(2 * i + 1) = static_cast<double>(f.uv[static_cast<std::size_t>(i)](1));
+    x(8 + i) = static_cast<double>(f.cP[static_cast<std::size_t>(i)](2));
   }
   return x;
 }

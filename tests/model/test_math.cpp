@@ -13,7 +13,8 @@ namespace {
 
 template <class T>
 double ulp_error(T got, double want) {
-  const double ulp = std::nextafter(static_cast<T>(want), std::numeric_limits<T>::infinity()) - static_cast<T>(want);
+  const double ulp = static_cast<double>(std::nextafter(static_cast<T>(want), std::numeric_limits<T>::infinity()) -
+                                         static_cast<T>(want));
   return std::fabs(static_cast<double>(got) - want) / std::fabs(ulp);
 }
 

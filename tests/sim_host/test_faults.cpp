@@ -79,7 +79,7 @@ TEST(FaultInjector, BurstAddsBoundedNoiseOnlyInTheWindow) {
     const double t = k * 0.02;
     const auto out = inj.pass(frame(static_cast<std::uint32_t>(k)), t);
     ASSERT_TRUE(out);
-    const double d = std::abs(out->uv[1](0) - 100.0f);
+    const double d = static_cast<double>(std::abs(out->uv[1](0) - 100.0f));
     if (t < 0.2 || t >= 0.4) {
       EXPECT_EQ(d, 0.0) << t;
     }
