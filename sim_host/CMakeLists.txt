@@ -29,3 +29,8 @@ target_link_libraries(mppi_vs_plot PRIVATE mppi_vs_sim mppi_vs_warnings)
 # The Cortex-M7 cycle budget from a QEMU exec log (scripts/m7-cycle-budget.sh).
 add_executable(mppi_vs_m7_cycles src/m7_cycles_main.cpp)
 target_link_libraries(mppi_vs_m7_cycles PRIVATE mppi_vs_sim mppi_vs_warnings)
+
+# The joint controller's byte stream for the board's joint-link image
+# (platform/board: board.joint_link_over_uart).
+add_executable(mppi_vs_joint_link_stream src/joint_link_stream_main.cpp)
+target_link_libraries(mppi_vs_joint_link_stream PRIVATE mppi_vs_sim mppi_vs_warnings)

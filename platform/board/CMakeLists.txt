@@ -9,8 +9,9 @@ set(MPPI_VS_NO_HEAP_LINK
     -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free,--wrap=aligned_alloc,--wrap=memalign
     -Wl,--wrap=_Znwj,--wrap=_Znaj,--wrap=_ZdlPv,--wrap=_ZdaPv,--wrap=_ZdlPvj,--wrap=_ZdaPvj)
 
-function(mppi_vs_add_image name linker_script)
-  add_executable(${name} scenario_image.cpp $<TARGET_OBJECTS:mppi_vs_board_startup>)
+# An image from one source file, with its stack and footprint checks.
+function(mppi_vs_build_image name source linker_script)
+  add_executable(${name} ${source} $<TARGET_OBJECTS:mppi_vs_board_startup>)
   set_target_properties(${name} PROPERTIES SUFFIX ".elf")
   target_compile_definitions(${name} PRIVATE ${ARGN})
   # Every frame bounded and under 4 KiB, else the build fails.
@@ -18,19 +19,27 @@ function(mppi_vs_add_image name linker_script)
   target_link_libraries(${name} PRIVATE mppi_vs_platform mppi_vs_firmware_flags)
   target_link_options(${name} PRIVATE -T${CMAKE_CURRENT_SOURCE_DIR}/${linker_script} ${MPPI_VS_NO_HEAP_LINK}
                       -Wl,--print-memory-usage -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/${name}.map)
+  add_test(NAME board.${name}.stack_usage
+           COMMAND ${CMAKE_COMMAND} -DSU_FILE=${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/${name}.dir/${source}.su
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/stack_report.cmake)
+  add_test(NAME board.${name}.footprint COMMAND ${CMAKE_SIZE} -A $<TARGET_FILE:${name}>)
+endfunction()
+
+# A scenario image (scenario_image.cpp), run under QEMU: it must print MATCH.
+function(mppi_vs_add_image name linker_script)
+  mppi_vs_build_image(${name} scenario_image.cpp ${linker_script} ${ARGN})
   add_test(NAME board.${name} COMMAND ${name})
   set_tests_properties(board.${name} PROPERTIES PASS_REGULAR_EXPRESSION "MATCH"
                         FAIL_REGULAR_EXPRESSION "MISMATCH;FAULT;status=([^o]|o[^k])")
-  add_test(NAME board.${name}.stack_usage
-           COMMAND ${CMAKE_COMMAND} -DSU_FILE=${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/${name}.dir/scenario_image.cpp.su
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/stack_report.cmake)
-  add_test(NAME board.${name}.footprint COMMAND ${CMAKE_SIZE} -A $<TARGET_FILE:${name}>)
 endfunction()
 
 mppi_vs_add_image(mppi_vs_image_embedded mps2_an500_budget.ld)
 mppi_vs_add_image(mppi_vs_image_paper mps2_an500_full.ld MPPI_VS_IMAGE_PAPER)
 mppi_vs_add_image(mppi_vs_image_joint_term mps2_an500_budget.ld MPPI_VS_IMAGE_JOINT_TERM)
 mppi_vs_add_image(mppi_vs_image_sweep mps2_an500_full.ld MPPI_VS_IMAGE_SWEEP)
+# Joints over UART0; it needs the joint controller's byte stream, which the
+# host build writes (board.joint_link_over_uart below).
+mppi_vs_build_image(mppi_vs_image_joint_link joint_link_image.cpp mps2_an500_budget.ld)
 
 # The proof works: an object that calls malloc must not link with the same flags.
 add_executable(no_heap_canary EXCLUDE_FROM_ALL no_heap_canary.cpp $<TARGET_OBJECTS:mppi_vs_board_startup>)
@@ -42,11 +51,19 @@ set_tests_properties(board.no_heap_link_fails_on_malloc PROPERTIES
 add_test(NAME board.images_reference_no_allocator
          COMMAND sh -c "! ${CMAKE_NM} \"$0\" \"$@\" | grep -E ' (U|T) (malloc|free|calloc|realloc|_Znwj|_Znaj)$'"
                  $<TARGET_FILE:mppi_vs_image_embedded> $<TARGET_FILE:mppi_vs_image_paper>
-                 $<TARGET_FILE:mppi_vs_image_joint_term> $<TARGET_FILE:mppi_vs_image_sweep>)
+                 $<TARGET_FILE:mppi_vs_image_joint_term> $<TARGET_FILE:mppi_vs_image_sweep>
+                 $<TARGET_FILE:mppi_vs_image_joint_link>)
 
 # The cross-target check: needs the host-release, aarch64 and m7 preset builds.
 option(MPPI_VS_CROSS_HASH_CHECK "Compare the command hashes of the x86-64, aarch64 and M7 builds" OFF)
 if(MPPI_VS_CROSS_HASH_CHECK)
   add_test(NAME board.hashes_identical_on_x86_64_aarch64_m7 COMMAND bash ${PROJECT_SOURCE_DIR}/.ci/compare-hashes.sh)
   set_tests_properties(board.hashes_identical_on_x86_64_aarch64_m7 PROPERTIES DEPENDS "board.mppi_vs_image_embedded;board.mppi_vs_image_paper;board.mppi_vs_image_joint_term;board.mppi_vs_image_sweep")
+  # The joint-link image with the host's stream on its UART.
+  add_test(NAME board.joint_link_over_uart
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_joint_link_image.sh
+                   ${PROJECT_SOURCE_DIR}/build/host-release/sim_host/mppi_vs_joint_link_stream
+                   $<TARGET_FILE:mppi_vs_image_joint_link> ${CMAKE_CURRENT_BINARY_DIR}/joint_link)
+  set_tests_properties(board.joint_link_over_uart PROPERTIES PASS_REGULAR_EXPRESSION "REQUESTS_OK"
+                        FAIL_REGULAR_EXPRESSION "MISMATCH;FAULT;status=([^o]|o[^k])")
 endif()

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <type_traits>
 
 #include "mppi_vs/firmware/feature_frame.hpp"
 
@@ -57,22 +58,31 @@ struct ReplayResult {
   std::uint64_t total_ticks = 0;
 };
 
+/// No joint port: replay_reading_joints() then calls no observe_joints.
+struct NoJointSource {};
+
 /// Replays n steps the way the control loop runs them: reset with the first
 /// good period, then per period observe the previous executed twist and
 /// step. clock() returns a tick count (any unit); the caller converts.
-/// joints, if given, is the joint reading [m, rad] handed to observe_joints
-/// each period; a period whose reading is refused commands zero.
-template <class Controller, class Clock>
-ReplayResult replay(Controller& controller, const Step* steps, int n, Clock&& clock,
-                    const Vec6<double>* joints = nullptr) {
+/// joints(k), unless NoJointSource, gives period k's joint reading [m, rad]
+/// for observe_joints, or nullptr for none (the period then commands zero
+/// with kNoJointReading, as the control loop does); it is called before the
+/// period's clock starts, so waiting for a reading is not counted.
+template <class Controller, class Clock, class JointSource>
+ReplayResult replay_reading_joints(Controller& controller, const Step* steps, int n, Clock&& clock,
+                                   JointSource&& joints) {
+  constexpr bool kReadsJoints = !std::is_same_v<std::decay_t<JointSource>, NoJointSource>;
   ReplayResult r;
   Fnv1a hash;
   bool started = false;
   for (int k = 0; k < n; ++k) {
     const FeatureFrame<float> f = frame_of(steps[k], static_cast<std::uint32_t>(k));
+    const Vec6<double>* q = nullptr;
+    if constexpr (kReadsJoints) q = joints(k);
     const std::uint64_t t0 = clock();
     if (started) controller.observe_applied_twist(Vec6<float>(Eigen::Map<const Vec6<float>>(steps[k - 1].applied)));
-    Status s = joints ? controller.observe_joints(*joints) : Status::kOk;
+    Status s = Status::kOk;
+    if constexpr (kReadsJoints) s = q ? controller.observe_joints(*q) : Status::kNoJointReading;
     if (s == Status::kOk && !started) started = (s = controller.reset(f)) == Status::kOk;
     Vec6<float> v = Vec6<float>::Zero();
     if (s == Status::kOk) s = controller.step(f, v);
@@ -85,6 +95,14 @@ ReplayResult replay(Controller& controller, const Step* steps, int n, Clock&& cl
   }
   r.hash = hash.h;
   return r;
+}
+
+/// replay_reading_joints() with a constant joint reading, or none.
+template <class Controller, class Clock>
+ReplayResult replay(Controller& controller, const Step* steps, int n, Clock&& clock,
+                    const Vec6<double>* joints = nullptr) {
+  if (!joints) return replay_reading_joints(controller, steps, n, clock, NoJointSource{});
+  return replay_reading_joints(controller, steps, n, clock, [joints](int) { return joints; });
 }
 
 }  // namespace mppi_vs::scenario

@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# board.joint_link_over_uart: the host tool writes the joint controller's
+# byte stream; the joint-link image runs under QEMU with it on UART0
+# (-serial stdio: the stream in, the image's requests out; the image's own
+# report comes through semihosting on stderr). Passes if QEMU exits 0 (link
+# counts and command hash match, joint_link_image.cpp) and the requests are
+# byte for byte the ones the tool expects.
+#   run_joint_link_image.sh STREAM_TOOL IMAGE WORKDIR
+set -euo pipefail
+tool=$1 image=$2 dir=$3
+mkdir -p "$dir"
+"$tool" "$dir/stream.bin" "$dir/expected_requests.bin"
+rc=0
+timeout 120 qemu-system-arm -M mps2-an500 -display none -monitor none -serial stdio \
+  -semihosting-config enable=on,target=native -icount shift=0,align=off,sleep=off \
+  -kernel "$image" <"$dir/stream.bin" >"$dir/requests.bin" || rc=$?
+echo "image exit status $rc"
+if ! cmp "$dir/expected_requests.bin" "$dir/requests.bin"; then
+  echo "requests: MISMATCH ($(wc -c <"$dir/requests.bin") bytes)"
+  exit 1
+fi
+[ "$rc" -eq 0 ] || exit 1
+echo "REQUESTS_OK ($(wc -c <"$dir/requests.bin") bytes)"

@@ -1,0 +1,135 @@
+// The joint link: the serial protocol between the controller board and the
+// robot's joint controller. Each period the board sends a request with a
+// sequence number; the joint controller answers with the six joint positions
+// it measured, echoing the number, so that a late answer to an earlier
+// request is recognised as stale instead of being used as current.
+//
+// Frames, little-endian, CRC-16/CCITT-FALSE (poly 0x1021, init 0xFFFF, no
+// reflection) over the bytes from the type to the last payload byte:
+//   request  A5 5A 01 seq(u16)                          crc(u16)   7 bytes
+//   answer   A5 5A 81 seq(u16) q0..q5 (IEEE-754 binary64) crc(u16) 55 bytes
+// q0..q2 in metres, q3..q5 in radians (the Afma6 joints, afma6.hpp). Doubles
+// travel as their bits, so the board gets exactly the joint controller's
+// values; the controller's observe_joints() decides whether they are sane.
+//
+// Pure byte handling: no clock, no I/O, no allocation, bounded work per byte.
+#pragma once
+
+#include <cstdint>
+#include <cstring>
+
+#include "mppi_vs/model/types.hpp"
+
+namespace mppi_vs::platform::joint_link {
+
+inline constexpr std::uint8_t kSync0 = 0xA5, kSync1 = 0x5A;
+inline constexpr std::uint8_t kTypeRequest = 0x01, kTypeAnswer = 0x81;
+inline constexpr int kRequestBytes = 7;
+inline constexpr int kAnswerBytes = 55;
+
+/// CRC-16/CCITT-FALSE of n bytes, continuing from crc.
+inline std::uint16_t crc16(const std::uint8_t* p, int n, std::uint16_t crc = 0xFFFFu) {
+  for (int i = 0; i < n; ++i) {
+    unsigned c = crc ^ (static_cast<unsigned>(p[i]) << 8);
+    for (int bit = 0; bit < 8; ++bit) c = (c & 0x8000u) ? (c << 1) ^ 0x1021u : c << 1;
+    crc = static_cast<std::uint16_t>(c);
+  }
+  return crc;
+}
+
+namespace detail {
+inline void put_u16(std::uint8_t* p, std::uint16_t v) {
+  p[0] = static_cast<std::uint8_t>(v & 0xFFu);
+  p[1] = static_cast<std::uint8_t>(v >> 8);
+}
+inline std::uint16_t get_u16(const std::uint8_t* p) { return static_cast<std::uint16_t>(p[0] | (p[1] << 8)); }
+inline void put_f64(std::uint8_t* p, double v) {
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &v, sizeof bits);
+  for (int i = 0; i < 8; ++i) p[i] = static_cast<std::uint8_t>(bits >> (8 * i));
+}
+inline double get_f64(const std::uint8_t* p) {
+  std::uint64_t bits = 0;
+  for (int i = 0; i < 8; ++i) bits |= static_cast<std::uint64_t>(p[i]) << (8 * i);
+  double v = 0.0;
+  std::memcpy(&v, &bits, sizeof v);
+  return v;
+}
+/// Writes sync, type and sequence, then the CRC of bytes [2, n - 2).
+inline void seal(std::uint8_t* f, int n, std::uint8_t type, std::uint16_t seq) {
+  f[0] = kSync0;
+  f[1] = kSync1;
+  f[2] = type;
+  put_u16(f + 3, seq);
+  put_u16(f + n - 2, crc16(f + 2, n - 4));
+}
+}  // namespace detail
+
+/// The board's request for the joints, number seq.
+inline void encode_request(std::uint16_t seq, std::uint8_t (&out)[kRequestBytes]) {
+  detail::seal(out, kRequestBytes, kTypeRequest, seq);
+}
+
+/// The joint controller's answer to request seq: joints q [m, rad].
+inline void encode_answer(std::uint16_t seq, const Vec6<double>& q, std::uint8_t (&out)[kAnswerBytes]) {
+  for (int i = 0; i < 6; ++i) detail::put_f64(out + 5 + 8 * i, q(i));
+  detail::seal(out, kAnswerBytes, kTypeAnswer, seq);
+}
+
+/// Finds answers in a byte stream, one byte at a time. After a bad CRC it
+/// looks for the next frame start inside the bytes it already has, so a
+/// spurious sync pattern in line noise does not cost the frame behind it.
+class AnswerDecoder {
+ public:
+  enum class Event : std::uint8_t { kNone, kAnswer, kBadCrc };
+
+  /// Takes one byte; kAnswer when it completes a frame with a good CRC (then
+  /// sequence() and joints() hold it), kBadCrc when it completes a bad one.
+  Event feed(std::uint8_t b) {
+    buf_[n_++] = b;
+    if (!prefix_ok(0)) {
+      drop_to_next_start(1);
+      return Event::kNone;
+    }
+    if (n_ < kAnswerBytes) return Event::kNone;
+    const bool good = crc16(buf_ + 2, kAnswerBytes - 4) == detail::get_u16(buf_ + kAnswerBytes - 2);
+    if (!good) {
+      drop_to_next_start(1);
+      return Event::kBadCrc;
+    }
+    seq_ = detail::get_u16(buf_ + 3);
+    for (int i = 0; i < 6; ++i) q_(i) = detail::get_f64(buf_ + 5 + 8 * i);
+    n_ = 0;
+    return Event::kAnswer;
+  }
+  std::uint16_t sequence() const { return seq_; }
+  const Vec6<double>& joints() const { return q_; }
+  /// Bytes discarded while looking for a frame start (line noise, or the
+  /// bytes of a frame with a bad CRC before the next start).
+  std::uint32_t dropped_bytes() const { return dropped_; }
+
+ private:
+  // Whether buf_[from, n_) can begin an answer: the sync and type bytes so far.
+  bool prefix_ok(int from) const {
+    const std::uint8_t head[3] = {kSync0, kSync1, kTypeAnswer};
+    for (int i = 0; i < 3 && from + i < n_; ++i)
+      if (buf_[from + i] != head[i]) return false;
+    return true;
+  }
+  // Drops bytes up to the first position >= from that can begin an answer.
+  void drop_to_next_start(int from) {
+    int s = from;
+    while (s < n_ && !prefix_ok(s)) ++s;
+    dropped_ += static_cast<std::uint32_t>(s);
+    n_ -= s;
+    std::memmove(buf_, buf_ + s, static_cast<std::size_t>(n_));
+  }
+
+  std::uint8_t buf_[kAnswerBytes] = {};
+  int n_ = 0;
+  std::uint16_t seq_ = 0;
+  Vec6<double> q_ = Vec6<double>::Zero();
+  std::uint32_t dropped_ = 0;
+};
+
+}  // namespace mppi_vs::platform::joint_link

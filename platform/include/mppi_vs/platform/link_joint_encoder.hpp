@@ -1,0 +1,98 @@
+// The JointEncoder port over the joint link (joint_link.hpp): each read()
+// takes the answer to the request sent one period earlier and sends the
+// next request, so the joint controller answers while the board computes.
+// The reading is the joints at the previous request, about one period old.
+//
+// Port (any type with these members; the board's is CmsdkUart):
+//   bool read_byte(std::uint8_t& b);   false if no byte is waiting
+//   bool write_byte(std::uint8_t b);   false if the transmitter is busy
+#pragma once
+
+#include <cstdint>
+
+#include "mppi_vs/platform/joint_link.hpp"
+
+namespace mppi_vs::platform {
+
+/// What the link saw; all counts since start().
+struct JointLinkStats {
+  std::uint32_t answers = 0;     ///< answers to the outstanding request, handed to the reader
+  std::uint32_t stale = 0;       ///< good answers to an earlier request, ignored
+  std::uint32_t bad_crc = 0;     ///< frames with a bad CRC
+  std::uint32_t timeouts = 0;    ///< periods whose request got no answer in time
+  std::uint32_t tx_dropped = 0;  ///< request bytes the transmitter refused
+};
+
+/// kMaxBytesPerPoll bounds the work of one poll(): two answers' worth by
+/// default, more than one period brings at one answer per period.
+template <class Uart, int kMaxBytesPerPoll = 2 * joint_link::kAnswerBytes>
+class LinkJointEncoder {
+ public:
+  explicit LinkJointEncoder(Uart& uart) : uart_(uart) {}
+
+  /// Sends the first request; call once before the first read().
+  void start() {
+    stats_ = JointLinkStats{};
+    send_request();
+  }
+
+  /// Takes the bytes waiting (at most kMaxBytesPerPoll), up to the answer
+  /// to the outstanding request; the bytes after it stay in the UART.
+  void poll() {
+    for (int i = 0; i < kMaxBytesPerPoll && !answered_; ++i) {
+      std::uint8_t b = 0;
+      if (!uart_.read_byte(b)) return;
+      const auto e = decoder_.feed(b);
+      if (e == joint_link::AnswerDecoder::Event::kBadCrc) ++stats_.bad_crc;
+      if (e != joint_link::AnswerDecoder::Event::kAnswer) continue;
+      if (decoder_.sequence() != seq_) {
+        ++stats_.stale;
+        continue;
+      }
+      answer_ = decoder_.joints();
+      answered_ = true;
+    }
+  }
+  /// Whether the outstanding request has its answer.
+  bool answered() const { return answered_; }
+
+  /// The JointEncoder port: the joints [m, rad] of the answer to the last
+  /// request, false if it has not come (a timeout); then the next request.
+  bool read(Vec6<double>& q) {
+    poll();
+    const bool ok = answered_;
+    if (ok) {
+      q = answer_;
+      ++stats_.answers;
+    } else {
+      ++stats_.timeouts;
+    }
+    ++seq_;
+    send_request();
+    return ok;
+  }
+
+  const JointLinkStats& stats() const { return stats_; }
+  /// Bytes the decoder discarded looking for a frame start.
+  std::uint32_t dropped_bytes() const { return decoder_.dropped_bytes(); }
+
+ private:
+  // A request is 7 bytes; how long write_byte may wait for the transmitter
+  // is the UART driver's choice (bounded).
+  void send_request() {
+    answered_ = false;
+    std::uint8_t f[joint_link::kRequestBytes];
+    joint_link::encode_request(seq_, f);
+    for (const std::uint8_t b : f)
+      if (!uart_.write_byte(b)) ++stats_.tx_dropped;
+  }
+
+  Uart& uart_;
+  joint_link::AnswerDecoder decoder_;
+  JointLinkStats stats_;
+  Vec6<double> answer_ = Vec6<double>::Zero();
+  std::uint16_t seq_ = 0;
+  bool answered_ = false;
+};
+
+}  // namespace mppi_vs::platform

@@ -1,0 +1,263 @@
+// The joint link (joint_link.hpp), its JointEncoder port
+// (link_joint_encoder.hpp) over a fake UART, and the board scenario's stream
+// (joint_link_stream.hpp) replayed through the port on this target.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "mppi_vs/platform/link_joint_encoder.hpp"
+#include "mppi_vs/platform/scenario/configs.hpp"
+#include "mppi_vs/platform/scenario/joint_link_stream.hpp"
+#include "mppi_vs/platform/scenario/task113.inc"
+
+using namespace mppi_vs;
+namespace jl = platform::joint_link;
+
+namespace {
+// Bytes in, bytes out; the receiver gives what the test queued.
+struct FakeUart {
+  std::vector<std::uint8_t> rx;
+  std::size_t next = 0;
+  std::vector<std::uint8_t> tx;
+  bool read_byte(std::uint8_t& b) {
+    if (next >= rx.size()) return false;
+    b = rx[next++];
+    return true;
+  }
+  bool write_byte(std::uint8_t b) {
+    tx.push_back(b);
+    return true;
+  }
+  void queue(const std::uint8_t* p, int n) { rx.insert(rx.end(), p, p + n); }
+};
+
+Vec6<double> some_joints() { return (Vec6<double>() << 0.31, -0.12, 0.05, 1.2, -0.4, 2.9).finished(); }
+
+std::vector<std::uint8_t> answer(std::uint16_t seq, const Vec6<double>& q) {
+  std::uint8_t f[jl::kAnswerBytes];
+  jl::encode_answer(seq, q, f);
+  return {f, f + jl::kAnswerBytes};
+}
+
+// Feeds the bytes; the answers decoded, in order.
+struct Decoded {
+  std::vector<std::uint16_t> seqs;
+  std::vector<Vec6<double>> joints;
+  int bad_crc = 0;
+};
+Decoded decode(jl::AnswerDecoder& d, const std::vector<std::uint8_t>& bytes) {
+  Decoded out;
+  for (const std::uint8_t b : bytes) {
+    const auto e = d.feed(b);
+    if (e == jl::AnswerDecoder::Event::kBadCrc) ++out.bad_crc;
+    if (e != jl::AnswerDecoder::Event::kAnswer) continue;
+    out.seqs.push_back(d.sequence());
+    out.joints.push_back(d.joints());
+  }
+  return out;
+}
+
+bool same_bits(const Vec6<double>& a, const Vec6<double>& b) {
+  for (int i = 0; i < 6; ++i) {
+    std::uint64_t x = 0, y = 0;
+    std::memcpy(&x, &a(i), 8);
+    std::memcpy(&y, &b(i), 8);
+    if (x != y) return false;
+  }
+  return true;
+}
+}  // namespace
+
+// The catalogue check value of CRC-16/CCITT-FALSE (the CRC of "123456789").
+TEST(JointLink, CrcIsCcittFalse) {
+  const std::uint8_t check[] = {'1', '2', '3', '4', '5', '6', '7', '8', '9'};
+  EXPECT_EQ(jl::crc16(check, 9), 0x29B1);
+  EXPECT_EQ(jl::crc16(check, 0), 0xFFFF);
+  EXPECT_EQ(jl::crc16(check + 4, 5, jl::crc16(check, 4)), 0x29B1);  // continued
+}
+
+TEST(JointLink, FramesHaveTheDocumentedLayout) {
+  std::uint8_t req[jl::kRequestBytes];
+  jl::encode_request(0x1234, req);
+  const std::uint8_t head[] = {0xA5, 0x5A, 0x01, 0x34, 0x12};
+  EXPECT_EQ(std::memcmp(req, head, 5), 0);
+  EXPECT_EQ(req[5] | (req[6] << 8), jl::crc16(req + 2, 3));
+  // 1.0 is 0x3FF0000000000000: little-endian, its last byte 0x3F.
+  const auto f = answer(7, Vec6<double>::Constant(1.0));
+  ASSERT_EQ(f.size(), 55u);
+  EXPECT_EQ(f[2], 0x81);
+  EXPECT_EQ(f[3], 7);
+  EXPECT_EQ(f[4], 0);
+  for (int i = 0; i < 6; ++i) {
+    for (int j = 0; j < 6; ++j) EXPECT_EQ(f[5 + 8 * i + j], 0x00);
+    EXPECT_EQ(f[5 + 8 * i + 6], 0xF0);
+    EXPECT_EQ(f[5 + 8 * i + 7], 0x3F);
+  }
+  EXPECT_EQ(f[53] | (f[54] << 8), jl::crc16(f.data() + 2, 51));
+}
+
+// The joints arrive with their exact bits, also values the controller will
+// refuse (NaN, infinity): refusing them is observe_joints()'s job.
+TEST(JointLink, AnswersCarryTheJointBits) {
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  const std::vector<Vec6<double>> qs = {some_joints(),
+                                        (Vec6<double>() << -0.0, 5e-324, nan, -inf, 1e300, -1.5).finished()};
+  jl::AnswerDecoder d;
+  std::vector<std::uint8_t> bytes;
+  for (std::size_t i = 0; i < qs.size(); ++i) {
+    const auto f = answer(static_cast<std::uint16_t>(65535 - i), qs[i]);
+    bytes.insert(bytes.end(), f.begin(), f.end());
+  }
+  const Decoded got = decode(d, bytes);
+  ASSERT_EQ(got.seqs.size(), 2u);
+  EXPECT_EQ(got.seqs[0], 65535);
+  EXPECT_EQ(got.seqs[1], 65534);
+  for (std::size_t i = 0; i < qs.size(); ++i) EXPECT_TRUE(same_bits(got.joints[i], qs[i])) << i;
+  EXPECT_EQ(d.dropped_bytes(), 0u);
+}
+
+// Any one flipped bit of an answer (CRC-16 detects every single-bit error):
+// that answer is never delivered, and the good answer behind it is.
+TEST(JointLink, EverySingleBitErrorIsRejectedAndTheNextAnswerTaken) {
+  const auto bad = answer(1, some_joints()), good = answer(2, 0.5 * some_joints());
+  for (int bit = 0; bit < 8 * jl::kAnswerBytes; ++bit) {
+    auto bytes = bad;
+    bytes[static_cast<std::size_t>(bit / 8)] ^= static_cast<std::uint8_t>(1u << (bit % 8));
+    bytes.insert(bytes.end(), good.begin(), good.end());
+    jl::AnswerDecoder d;
+    const Decoded got = decode(d, bytes);
+    ASSERT_EQ(got.seqs.size(), 1u) << bit;
+    EXPECT_EQ(got.seqs[0], 2) << bit;
+    EXPECT_TRUE(same_bits(got.joints[0], 0.5 * some_joints())) << bit;
+    // A flip outside sync and type leaves a frame start: its CRC fails.
+    EXPECT_EQ(got.bad_crc, bit >= 24 ? 1 : 0) << bit;
+  }
+}
+
+// A frame start in line noise swallows the beginning of the real answer;
+// when its CRC fails the decoder finds the answer inside what it holds.
+TEST(JointLink, DecoderResynchronisesInsideARejectedFrame) {
+  std::vector<std::uint8_t> bytes = {0x00, 0xA5, 0x5A, 0x81, 0x07, 0x00};
+  const auto f = answer(3, some_joints());
+  bytes.insert(bytes.end(), f.begin(), f.end());
+  jl::AnswerDecoder d;
+  const Decoded got = decode(d, bytes);
+  EXPECT_EQ(got.bad_crc, 1);
+  ASSERT_EQ(got.seqs.size(), 1u);
+  EXPECT_EQ(got.seqs[0], 3);
+  EXPECT_EQ(d.dropped_bytes(), 6u);
+}
+
+// Request k goes out when the previous period's read happens; read() hands
+// over only the answer to it: no answer is a timeout, and an answer that
+// comes after its period is stale.
+TEST(LinkJointEncoder, ReadsTheAnswerToTheOutstandingRequestOnly) {
+  FakeUart uart;
+  platform::LinkJointEncoder<FakeUart> enc(uart);
+  enc.start();
+  std::uint8_t req[jl::kRequestBytes];
+  jl::encode_request(0, req);
+  ASSERT_EQ(uart.tx, std::vector<std::uint8_t>(req, req + jl::kRequestBytes));
+  Vec6<double> q = Vec6<double>::Zero();
+  auto a0 = answer(0, some_joints());
+  uart.queue(a0.data(), 30);  // half an answer: not yet
+  enc.poll();
+  EXPECT_FALSE(enc.answered());
+  uart.queue(a0.data() + 30, jl::kAnswerBytes - 30);
+  ASSERT_TRUE(enc.read(q));
+  EXPECT_TRUE(same_bits(q, some_joints()));
+  EXPECT_FALSE(enc.read(q));  // request 1 unanswered
+  EXPECT_EQ(enc.stats().timeouts, 1u);
+  const auto late = answer(1, some_joints()), a2 = answer(2, 2.0 * some_joints());
+  uart.queue(late.data(), jl::kAnswerBytes);
+  uart.queue(a2.data(), jl::kAnswerBytes);
+  ASSERT_TRUE(enc.read(q));
+  EXPECT_TRUE(same_bits(q, 2.0 * some_joints()));
+  EXPECT_EQ(enc.stats().stale, 1u);
+  EXPECT_EQ(enc.stats().answers, 2u);
+  EXPECT_EQ(uart.tx.size(), 4u * jl::kRequestBytes);  // requests 0..3
+  jl::encode_request(3, req);
+  EXPECT_EQ(std::memcmp(uart.tx.data() + 3 * jl::kRequestBytes, req, jl::kRequestBytes), 0);
+}
+
+// One poll takes at most kMaxBytesPerPoll bytes, and none after the answer:
+// those belong to the next period.
+TEST(LinkJointEncoder, PollIsBoundedAndStopsAtTheAnswer) {
+  FakeUart uart;
+  platform::LinkJointEncoder<FakeUart, 64> enc(uart);
+  enc.start();
+  uart.rx.assign(1000, 0x55);
+  enc.poll();
+  EXPECT_EQ(uart.next, 64u);
+  uart.rx.clear();
+  uart.next = 0;
+  const auto a0 = answer(0, some_joints()), a1 = answer(1, some_joints());
+  uart.queue(a0.data(), jl::kAnswerBytes);
+  uart.queue(a1.data(), jl::kAnswerBytes);
+  enc.poll();
+  EXPECT_TRUE(enc.answered());
+  EXPECT_EQ(uart.next, static_cast<std::size_t>(jl::kAnswerBytes));
+}
+
+// The board image's scenario on this target: the stream with its faults,
+// read through the port period by period, gives the joint-term replay's
+// commands bit for bit (the same hash as the constant reading), and the
+// link counts the faults the stream put in.
+TEST(JointLinkScenario, StreamThroughThePortGivesTheConstantReadingCommands) {
+  const Vec6<double> q_ref = scenario::joint_term_reading();
+  FakeUart uart;
+  const scenario::JointLinkFaults faults =
+      scenario::write_joint_link_answers(kTask113Steps, q_ref, [&](std::uint8_t b) { uart.rx.push_back(b); });
+  EXPECT_GE(faults.bad_crc, 8u);  // both kinds of bad frame
+  EXPECT_GE(faults.stale, 4u);
+  platform::LinkJointEncoder<FakeUart> enc(uart);
+  enc.start();
+  Vec6<double> q = Vec6<double>::Zero();
+  auto c = std::make_unique<scenario::EmbeddedController>();
+  ASSERT_EQ(scenario::configure_ibvs_case0(*c, kTask113Target, true), Status::kOk);
+  const auto r = scenario::replay_reading_joints(
+      *c, kTask113, kTask113Steps, [] { return std::uint64_t{0}; },
+      [&](int) -> const Vec6<double>* {
+        // As the board image does: poll until the answer is in (a period
+        // with three frames in front of it needs more than one poll).
+        for (int i = 0; i < 8 && !enc.answered(); ++i) enc.poll();
+        return enc.read(q) ? &q : nullptr;
+      });
+  EXPECT_EQ(r.status, Status::kOk);
+  EXPECT_EQ(r.hash, kTask113HashJointTerm);
+  EXPECT_EQ(enc.stats().answers, static_cast<std::uint32_t>(kTask113Steps));
+  EXPECT_EQ(enc.stats().timeouts, 0u);
+  EXPECT_EQ(enc.stats().bad_crc, faults.bad_crc);
+  EXPECT_EQ(enc.stats().stale, faults.stale);
+  EXPECT_EQ(uart.next, uart.rx.size());  // every byte read
+}
+
+// A period whose answer is missing is a kNoJointReading period (the replay,
+// like the control loop, then commands zero), and the next one reads again.
+TEST(JointLinkScenario, AMissingAnswerIsANoJointReadingPeriod) {
+  const Vec6<double> q_ref = scenario::joint_term_reading();
+  FakeUart uart;
+  platform::LinkJointEncoder<FakeUart> enc(uart);
+  enc.start();
+  Vec6<double> q = Vec6<double>::Zero();
+  auto c = std::make_unique<scenario::EmbeddedController>();
+  ASSERT_EQ(scenario::configure_ibvs_case0(*c, kTask113Target, true), Status::kOk);
+  int k_now = 0;
+  const auto r = scenario::replay_reading_joints(
+      *c, kTask113, 3, [] { return std::uint64_t{0}; },
+      [&](int k) -> const Vec6<double>* {
+        k_now = k;
+        if (k != 1) {  // the joint controller does not answer request 1
+          const auto f = answer(static_cast<std::uint16_t>(k), q_ref);
+          uart.queue(f.data(), jl::kAnswerBytes);
+        }
+        return enc.read(q) ? &q : nullptr;
+      });
+  EXPECT_EQ(k_now, 2);
+  EXPECT_EQ(r.status, Status::kNoJointReading);
+  EXPECT_EQ(enc.stats().timeouts, 1u);
+  EXPECT_EQ(enc.stats().answers, 2u);
+}
