@@ -8,3 +8,6 @@ target_link_libraries(bench_mppi PRIVATE mppi_vs_platform mppi_vs_warnings bench
 
 add_executable(bench_episode_latency sim_host/bench_episode_latency.cpp)
 target_link_libraries(bench_episode_latency PRIVATE mppi_vs_sim mppi_vs_warnings benchmark::benchmark_main)
+
+add_executable(bench_joint_link platform/bench_joint_link.cpp)
+target_link_libraries(bench_joint_link PRIVATE mppi_vs_platform mppi_vs_warnings benchmark::benchmark_main)

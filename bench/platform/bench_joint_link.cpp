@@ -1,0 +1,65 @@
+// The joint link's cost per period on the board's side: decoding one answer
+// (55 bytes, CRC-16 at its end) and one period of the port (poll the answer,
+// send the next request) over a UART that costs nothing.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include "mppi_vs/platform/link_joint_encoder.hpp"
+
+namespace {
+using namespace mppi_vs;
+namespace jl = platform::joint_link;
+
+Vec6<double> joints() { return (Vec6<double>() << 0.31, -0.12, 0.05, 1.2, -0.4, 2.9).finished(); }
+
+void BM_JointLinkDecodeAnswer(benchmark::State& state) {
+  std::uint8_t f[jl::kAnswerBytes];
+  jl::encode_answer(5, joints(), f);
+  jl::AnswerDecoder d;
+  for (auto _ : state) {
+    int answers = 0;
+    for (const std::uint8_t b : f) answers += d.feed(b) == jl::AnswerDecoder::Event::kAnswer;
+    benchmark::DoNotOptimize(answers);
+  }
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) * jl::kAnswerBytes);
+}
+BENCHMARK(BM_JointLinkDecodeAnswer);
+
+// Each period the UART holds the answer to the outstanding request: all
+// 65536 answers are encoded before the timing starts.
+struct ReplayUart {
+  std::vector<std::uint8_t> answers;
+  std::size_t next = 0, end = 0;
+  ReplayUart() : answers(65536u * jl::kAnswerBytes) {
+    for (unsigned k = 0; k < 65536u; ++k) {
+      std::uint8_t f[jl::kAnswerBytes];
+      jl::encode_answer(static_cast<std::uint16_t>(k), joints(), f);
+      std::copy(f, f + jl::kAnswerBytes, answers.begin() + static_cast<std::ptrdiff_t>(k * jl::kAnswerBytes));
+    }
+  }
+  bool read_byte(std::uint8_t& b) {
+    if (next >= end) return false;
+    b = answers[next++];
+    return true;
+  }
+  bool write_byte(std::uint8_t /*b*/) {
+    // The request for answer k: serve it.
+    if (next >= answers.size()) next = 0;
+    end = next + jl::kAnswerBytes;
+    return true;
+  }
+};
+
+void BM_LinkJointEncoderPeriod(benchmark::State& state) {
+  ReplayUart uart;
+  platform::LinkJointEncoder<ReplayUart> enc(uart);
+  enc.start();
+  Vec6<double> q;
+  for (auto _ : state) benchmark::DoNotOptimize(enc.read(q));
+  if (enc.stats().timeouts != 0) state.SkipWithError("an answer was missed");
+}
+BENCHMARK(BM_LinkJointEncoderPeriod);
+}  // namespace
