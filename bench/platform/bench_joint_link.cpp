@@ -37,7 +37,7 @@ struct ReplayUart {
     for (unsigned k = 0; k < 65536u; ++k) {
       std::uint8_t f[jl::kAnswerBytes];
       jl::encode_answer(static_cast<std::uint16_t>(k), joints(), f);
-      std::copy(f, f + jl::kAnswerBytes, answers.begin() + static_cast<std::ptrdiff_t>(k * jl::kAnswerBytes));
+      std::copy(f, f + jl::kAnswerBytes, answers.begin() + static_cast<std::ptrdiff_t>(k) * jl::kAnswerBytes);
     }
   }
   bool read_byte(std::uint8_t& b) {

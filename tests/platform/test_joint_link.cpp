@@ -8,7 +8,9 @@
 #include <memory>
 #include <vector>
 
+#include "mppi_vs/firmware/control_loop.hpp"
 #include "mppi_vs/platform/link_joint_encoder.hpp"
+#include "mppi_vs/platform/ports.hpp"
 #include "mppi_vs/platform/scenario/configs.hpp"
 #include "mppi_vs/platform/scenario/joint_link_stream.hpp"
 #include "mppi_vs/platform/scenario/task113.inc"
@@ -260,4 +262,36 @@ TEST(JointLinkScenario, AMissingAnswerIsANoJointReadingPeriod) {
   EXPECT_EQ(r.status, Status::kNoJointReading);
   EXPECT_EQ(enc.stats().timeouts, 1u);
   EXPECT_EQ(enc.stats().answers, 2u);
+}
+
+// The board's loop (firmware/control_loop.hpp) with the link as its joint
+// port: a period whose only answer has a bad CRC commands zero with
+// kNoJointReading; the periods around it step normally.
+TEST(JointLinkScenario, TheControlLoopCommandsZeroInAPeriodWithoutAGoodAnswer) {
+  struct ZeroClock {
+    std::uint64_t now_ns() const { return 0; }
+  };
+  using Encoder = platform::LinkJointEncoder<FakeUart>;
+  using Loop = ControlLoop<float, scenario::EmbeddedController, ZeroClock, platform::MailboxFeatureSensor<float>,
+                           platform::LatchVelocityActuator<float>, Encoder>;
+  auto c = std::make_unique<scenario::EmbeddedController>();
+  ASSERT_EQ(scenario::configure_ibvs_case0(*c, kTask113Target, true), Status::kOk);
+  ZeroClock clock;
+  platform::MailboxFeatureSensor<float> sensor;
+  platform::LatchVelocityActuator<float> actuator;
+  FakeUart uart;
+  Encoder enc(uart);
+  Loop loop(*c, clock, sensor, actuator, enc);
+  enc.start();
+  for (int k = 0; k < 3; ++k) {
+    auto f = answer(static_cast<std::uint16_t>(k), scenario::joint_term_reading());
+    if (k == 1) f[20] ^= 0x10;
+    uart.queue(f.data(), jl::kAnswerBytes);
+    sensor.post(scenario::frame_of(kTask113[k], static_cast<std::uint32_t>(k + 1)));
+    const LoopTick<float> tick = loop.tick();
+    EXPECT_EQ(tick.status, k == 1 ? Status::kNoJointReading : Status::kOk) << k;
+    EXPECT_EQ(actuator.last().norm() == 0.0f, k == 1) << k;
+  }
+  EXPECT_EQ(enc.stats().bad_crc, 1u);
+  EXPECT_EQ(enc.stats().timeouts, 1u);
 }
