@@ -37,8 +37,8 @@ mppi_vs_add_image(mppi_vs_image_embedded mps2_an500_budget.ld)
 mppi_vs_add_image(mppi_vs_image_paper mps2_an500_full.ld MPPI_VS_IMAGE_PAPER)
 mppi_vs_add_image(mppi_vs_image_joint_term mps2_an500_budget.ld MPPI_VS_IMAGE_JOINT_TERM)
 mppi_vs_add_image(mppi_vs_image_sweep mps2_an500_full.ld MPPI_VS_IMAGE_SWEEP)
-# Joints over UART0; it needs the joint controller's byte stream, which the
-# host build writes (board.joint_link_over_uart below).
+# Joints over UART0 (interrupt-driven); it needs the joint controller's byte
+# stream, which the host build writes (board.joint_link_over_uart below).
 mppi_vs_build_image(mppi_vs_image_joint_link joint_link_image.cpp mps2_an500_budget.ld)
 
 # The proof works: an object that calls malloc must not link with the same flags.

@@ -1,8 +1,9 @@
 // The joint-link image: the embedded controller with the joint-limit term
 // (as mppi_vs_image_joint_term), but each period's joint reading comes over
-// UART0 from the joint controller (joint_link.hpp): a request goes out, the
-// answer comes in, with the line faults of scenario/joint_link_stream.hpp in
-// the stream. Every answer carries the joint-term image's constant reading,
+// UART0 from the joint controller (joint_link.hpp), its bytes moved by the
+// UART's interrupts (IrqCmsdkUart): one read() per period takes the answer
+// to the last request and sends the next, with the line faults of
+// scenario/joint_link_stream.hpp in the stream. Every answer carries the joint-term image's constant reading,
 // so the commands must hash to that image's value.
 //
 // Run with the stream on the UART (board.joint_link_over_uart):
@@ -22,16 +23,25 @@
 namespace {
 using namespace mppi_vs;
 
-scenario::EmbeddedController g_controller;  // static storage, as the other images
-platform::CmsdkUart g_uart(platform::CmsdkUart::kUart0);
-platform::LinkJointEncoder<platform::CmsdkUart> g_encoder(g_uart);
+// The RX ring holds the whole stream: QEMU hands the UART the stream's next
+// byte as soon as the interrupt handler has taken the last one, so all of
+// it (3,520 bytes) arrives during the first periods, not one answer after
+// each request as from a real joint controller. A board needs one period's
+// worth, 256 bytes.
+constexpr std::uint32_t kRxRingBytes = 4096;
+using Uart = platform::IrqCmsdkUart<kRxRingBytes>;
 
-// How long a period waits for its answer, in polls (about 15 instructions
-// each). QEMU hands the UART the next byte of its input once the guest has
-// read the last one, from its own thread: the 50 periods wait about 1.5 M
-// instructions in all. The bound, 125 M instructions, is about 2 s of a
-// slow host per missing answer.
-constexpr std::uint32_t kMaxPollsPerPeriod = 1u << 23;
+scenario::EmbeddedController g_controller;  // static storage, as the other images
+Uart g_uart(platform::CmsdkUart::kUart0, platform::CmsdkUart::kUart0TxIrq);
+platform::LinkJointEncoder<Uart> g_encoder(g_uart);
+
+// How long a period waits for its answer, in polls of an empty ring (about
+// 20 instructions each). The bytes come from QEMU's I/O thread in host time:
+// the first period waits for the link to come up, up to several seconds of a
+// slow host; later ones find their answer in the ring (the whole stream has
+// arrived by then) and wait at most a fraction of a second, so that a broken
+// link fails the test in seconds, not at QEMU's timeout.
+constexpr std::uint32_t kMaxPollsFirstPeriod = 1u << 28, kMaxPollsPerPeriod = 1u << 22;
 
 // Counts the stream puts in, from the same plan the host wrote it with.
 scenario::JointLinkFaults expected_faults() {
@@ -39,42 +49,45 @@ scenario::JointLinkFaults expected_faults() {
 }
 }  // namespace
 
+extern "C" void mppi_vs_uart0_irq() { g_uart.service(); }
+
 int main() {
   platform::SysTickClock clock;
   clock.start();
-  g_uart.enable(115200);
+  g_uart.enable(115200, platform::CmsdkUart::kUart0RxIrq);
   if (scenario::configure_ibvs_case0(g_controller, kTask113Target, true) != Status::kOk) {
     std::printf("configure failed\n");
     return 2;
   }
   g_encoder.start();
   Vec6<double> q = Vec6<double>::Zero();
-  std::uint64_t wait_ticks = 0;
+  int waited = 0;  // periods whose answer was not in the ring when the period began
   const scenario::ReplayResult r = scenario::replay_reading_joints(
       g_controller, kTask113, kTask113Steps, [&] { return clock.now_ticks(); },
-      [&](int) -> const Vec6<double>* {
-        const std::uint64_t t0 = clock.now_ticks();
-        for (std::uint32_t i = 0; i < kMaxPollsPerPeriod && !g_encoder.answered(); ++i) {
+      [&](int k) -> const Vec6<double>* {
+        g_encoder.poll();
+        waited += !g_encoder.answered();
+        const std::uint32_t max_polls = k == 0 ? kMaxPollsFirstPeriod : kMaxPollsPerPeriod;
+        for (std::uint32_t i = 0; i < max_polls && !g_encoder.answered(); ++i) {
           g_encoder.poll();
           if ((i & 0xFFFu) == 0) clock.now_ticks();  // keep the 24-bit SysTick extension current
         }
-        wait_ticks += clock.now_ticks() - t0;
         return g_encoder.read(q) ? &q : nullptr;
       });
   const platform::JointLinkStats& s = g_encoder.stats();
   const scenario::JointLinkFaults want = expected_faults();
-  const bool overrun = g_uart.take_rx_overrun();
+  const std::uint32_t lost = g_uart.rx_lost();
   const bool link_ok = s.answers == static_cast<std::uint32_t>(kTask113Steps) && s.timeouts == 0 &&
-                       s.bad_crc == want.bad_crc && s.stale == want.stale && s.tx_dropped == 0 && !overrun;
-  std::printf("config=embedded with the joint-limit term, joints over UART0 steps=%d status=%s\n", r.steps,
+                       s.bad_crc == want.bad_crc && s.stale == want.stale && s.requests_dropped == 0 && lost == 0;
+  std::printf("config=embedded with the joint-limit term, joints over UART0 (interrupts) steps=%d status=%s\n", r.steps,
               to_string(r.status));
   std::printf("link answers=%" PRIu32 " timeouts=%" PRIu32 " bad_crc=%" PRIu32 " (stream %" PRIu32 ") stale=%" PRIu32
-              " (stream %" PRIu32 ") dropped_bytes=%" PRIu32 " tx_dropped=%" PRIu32 " rx_overrun=%d %s\n",
+              " (stream %" PRIu32 ") dropped_bytes=%" PRIu32 " requests_dropped=%" PRIu32 " rx_lost=%" PRIu32 " %s\n",
               s.answers, s.timeouts, s.bad_crc, want.bad_crc, s.stale, want.stale, g_encoder.dropped_bytes(),
-              s.tx_dropped, overrun ? 1 : 0, link_ok ? "LINK_OK" : "LINK_MISMATCH");
+              s.requests_dropped, lost, link_ok ? "LINK_OK" : "LINK_MISMATCH");
+  std::printf("periods that waited for their answer=%d (the first waits for the link to come up)\n", waited);
   std::printf("hash=%016" PRIx64 " expected=%016" PRIx64 " %s\n", r.hash, kTask113HashJointTerm,
               r.hash == kTask113HashJointTerm ? "MATCH" : "MISMATCH");
-  std::printf("ticks waiting for answers=%" PRIu64 " in the controller=%" PRIu64 "\n", wait_ticks, r.total_ticks);
   if (r.status != Status::kOk) return 2;
   return link_ok && r.hash == kTask113HashJointTerm ? 0 : 1;
 }

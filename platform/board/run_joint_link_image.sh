@@ -9,6 +9,7 @@
 set -euo pipefail
 tool=$1 image=$2 dir=$3
 mkdir -p "$dir"
+[ -x "$tool" ] || { echo "needs the host-release build: $tool not found"; exit 1; }
 "$tool" "$dir/stream.bin" "$dir/expected_requests.bin"
 rc=0
 timeout 120 qemu-system-arm -M mps2-an500 -display none -monitor none -serial stdio \

@@ -27,8 +27,13 @@ void unused_handler() { fault("unexpected interrupt"); }
 using Handler = void (*)();
 }  // namespace
 
+// The UART0 interrupts (IRQ 0 RX, IRQ 1 TX): an image that enables them
+// defines this handler; otherwise they are unexpected.
+extern "C" void mppi_vs_default_irq() { fault("unexpected interrupt"); }
+extern "C" void mppi_vs_uart0_irq() __attribute__((weak, alias("mppi_vs_default_irq")));
+
 // Placed first in flash by picolibc's linker script (.data.init.enter).
-extern "C" __attribute__((section(".data.init.enter"), used)) const Handler __interrupt_vector[16] = {
+extern "C" __attribute__((section(".data.init.enter"), used)) const Handler __interrupt_vector[18] = {
     reinterpret_cast<Handler>(&__stack),
     _start,
     nmi_handler,
@@ -43,6 +48,8 @@ extern "C" __attribute__((section(".data.init.enter"), used)) const Handler __in
     unused_handler,  // SVCall
     unused_handler,  // debug monitor
     nullptr,
-    unused_handler,  // PendSV
-    unused_handler,  // SysTick (never enabled as an interrupt)
+    unused_handler,     // PendSV
+    unused_handler,     // SysTick (never enabled as an interrupt)
+    mppi_vs_uart0_irq,  // IRQ 0: UART0 RX
+    mppi_vs_uart0_irq,  // IRQ 1: UART0 TX
 };

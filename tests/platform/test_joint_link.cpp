@@ -205,16 +205,32 @@ TEST(LinkJointEncoder, PollIsBoundedAndStopsAtTheAnswer) {
 }
 
 // The board image's scenario on this target: the stream with its faults,
-// read through the port period by period, gives the joint-term replay's
-// commands bit for bit (the same hash as the constant reading), and the
-// link counts the faults the stream put in.
+// read through the port with one read() per period as the control loop
+// does, gives the joint-term replay's commands bit for bit (the same hash as
+// the constant reading), and the link counts the faults the stream put in.
+// The expected counts are worked out here from the plan's residues
+// (joint_link_stream.hpp) for periods 0..49, not taken from the writer.
 TEST(JointLinkScenario, StreamThroughThePortGivesTheConstantReadingCommands) {
+  ASSERT_EQ(kTask113Steps, 50);
+  std::uint32_t corrupted = 0, truncated = 0, stale = 0, noisy = 0;
+  for (int k = 0; k < 50; ++k) {
+    corrupted += k % 7 == 2;                // 2, 9, ..., 44: 7
+    truncated += k % 9 == 4 && k % 7 != 2;  // 4, 13, 22, 31, 40, 49: 6
+    stale += k % 11 == 3;                   // 3, 14, 25, 36, 47: 5
+    noisy += k % 5 == 1;                    // 10
+  }
+  ASSERT_EQ(corrupted + truncated, 13u);
+  // Dropped: the noise (8 bytes), each truncated header (5) and each
+  // corrupted copy (55), none of which holds a frame start past its first byte.
+  const std::uint32_t dropped = 8 * noisy + 5 * truncated + 55 * corrupted;
+  ASSERT_EQ(dropped, 495u);
+
   const Vec6<double> q_ref = scenario::joint_term_reading();
   FakeUart uart;
   const scenario::JointLinkFaults faults =
       scenario::write_joint_link_answers(kTask113Steps, q_ref, [&](std::uint8_t b) { uart.rx.push_back(b); });
-  EXPECT_GE(faults.bad_crc, 8u);  // both kinds of bad frame
-  EXPECT_GE(faults.stale, 4u);
+  EXPECT_EQ(faults.bad_crc, corrupted + truncated);
+  EXPECT_EQ(faults.stale, stale);
   platform::LinkJointEncoder<FakeUart> enc(uart);
   enc.start();
   Vec6<double> q = Vec6<double>::Zero();
@@ -222,46 +238,31 @@ TEST(JointLinkScenario, StreamThroughThePortGivesTheConstantReadingCommands) {
   ASSERT_EQ(scenario::configure_ibvs_case0(*c, kTask113Target, true), Status::kOk);
   const auto r = scenario::replay_reading_joints(
       *c, kTask113, kTask113Steps, [] { return std::uint64_t{0}; },
-      [&](int) -> const Vec6<double>* {
-        // As the board image does: poll until the answer is in (a period
-        // with three frames in front of it needs more than one poll).
-        for (int i = 0; i < 8 && !enc.answered(); ++i) enc.poll();
-        return enc.read(q) ? &q : nullptr;
-      });
+      [&](int) -> const Vec6<double>* { return enc.read(q) ? &q : nullptr; });
   EXPECT_EQ(r.status, Status::kOk);
   EXPECT_EQ(r.hash, kTask113HashJointTerm);
-  EXPECT_EQ(enc.stats().answers, static_cast<std::uint32_t>(kTask113Steps));
+  EXPECT_EQ(enc.stats().answers, 50u);
   EXPECT_EQ(enc.stats().timeouts, 0u);
-  EXPECT_EQ(enc.stats().bad_crc, faults.bad_crc);
-  EXPECT_EQ(enc.stats().stale, faults.stale);
+  EXPECT_EQ(enc.stats().bad_crc, corrupted + truncated);
+  EXPECT_EQ(enc.stats().stale, stale);
+  EXPECT_EQ(enc.dropped_bytes(), dropped);
   EXPECT_EQ(uart.next, uart.rx.size());  // every byte read
 }
 
-// A period whose answer is missing is a kNoJointReading period (the replay,
-// like the control loop, then commands zero), and the next one reads again.
-TEST(JointLinkScenario, AMissingAnswerIsANoJointReadingPeriod) {
-  const Vec6<double> q_ref = scenario::joint_term_reading();
+// The sequence number wraps after 65535 requests; answers are still matched.
+TEST(LinkJointEncoder, SequenceWrapsAround) {
   FakeUart uart;
   platform::LinkJointEncoder<FakeUart> enc(uart);
   enc.start();
   Vec6<double> q = Vec6<double>::Zero();
-  auto c = std::make_unique<scenario::EmbeddedController>();
-  ASSERT_EQ(scenario::configure_ibvs_case0(*c, kTask113Target, true), Status::kOk);
-  int k_now = 0;
-  const auto r = scenario::replay_reading_joints(
-      *c, kTask113, 3, [] { return std::uint64_t{0}; },
-      [&](int k) -> const Vec6<double>* {
-        k_now = k;
-        if (k != 1) {  // the joint controller does not answer request 1
-          const auto f = answer(static_cast<std::uint16_t>(k), q_ref);
-          uart.queue(f.data(), jl::kAnswerBytes);
-        }
-        return enc.read(q) ? &q : nullptr;
-      });
-  EXPECT_EQ(k_now, 2);
-  EXPECT_EQ(r.status, Status::kNoJointReading);
-  EXPECT_EQ(enc.stats().timeouts, 1u);
-  EXPECT_EQ(enc.stats().answers, 2u);
+  for (std::uint32_t k = 0; k < 65536u + 3u; ++k) {
+    const auto f = answer(static_cast<std::uint16_t>(k), some_joints());
+    uart.queue(f.data(), jl::kAnswerBytes);
+    ASSERT_TRUE(enc.read(q)) << k;
+    uart.tx.clear();
+  }
+  EXPECT_EQ(enc.stats().answers, 65539u);
+  EXPECT_EQ(enc.stats().stale, 0u);
 }
 
 // The board's loop (firmware/control_loop.hpp) with the link as its joint

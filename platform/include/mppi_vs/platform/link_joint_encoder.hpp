@@ -3,9 +3,11 @@
 // next request, so the joint controller answers while the board computes.
 // The reading is the joints at the previous request, about one period old.
 //
-// Port (any type with these members; the board's is CmsdkUart):
+// Byte port (any type with these members): it must buffer what the line
+// brings between two reads, as the board's IrqCmsdkUart does with its
+// interrupt-filled ring; neither call may wait.
 //   bool read_byte(std::uint8_t& b);   false if no byte is waiting
-//   bool write_byte(std::uint8_t b);   false if the transmitter is busy
+//   bool write_byte(std::uint8_t b);   false if it cannot take the byte
 #pragma once
 
 #include <cstdint>
@@ -16,23 +18,27 @@ namespace mppi_vs::platform {
 
 /// What the link saw; all counts since start().
 struct JointLinkStats {
-  std::uint32_t answers = 0;     ///< answers to the outstanding request, handed to the reader
-  std::uint32_t stale = 0;       ///< good answers to an earlier request, ignored
-  std::uint32_t bad_crc = 0;     ///< frames with a bad CRC
-  std::uint32_t timeouts = 0;    ///< periods whose request got no answer in time
-  std::uint32_t tx_dropped = 0;  ///< request bytes the transmitter refused
+  std::uint32_t answers = 0;           ///< answers to the outstanding request, handed to the reader
+  std::uint32_t stale = 0;             ///< good answers with another sequence number (a late one), ignored
+  std::uint32_t bad_crc = 0;           ///< frame starts (sync and type) whose CRC failed
+  std::uint32_t timeouts = 0;          ///< periods whose request got no answer in time
+  std::uint32_t requests_dropped = 0;  ///< requests the byte port refused (cut short)
 };
 
-/// kMaxBytesPerPoll bounds the work of one poll(): two answers' worth by
-/// default, more than one period brings at one answer per period.
-template <class Uart, int kMaxBytesPerPoll = 2 * joint_link::kAnswerBytes>
+/// kMaxBytesPerPoll bounds the work of one poll(). The default is more than
+/// the line carries in a period (230 bytes at 115200 baud and 20 ms), so one
+/// poll per period takes all of it, noise and late answers included.
+template <class Uart, int kMaxBytesPerPoll = 256>
 class LinkJointEncoder {
  public:
   explicit LinkJointEncoder(Uart& uart) : uart_(uart) {}
 
-  /// Sends the first request; call once before the first read().
+  /// Starts over (counts, decoder, sequence 0) and sends the first request;
+  /// call once before the first read().
   void start() {
     stats_ = JointLinkStats{};
+    decoder_ = joint_link::AnswerDecoder{};
+    seq_ = 0;
     send_request();
   }
 
@@ -73,18 +79,22 @@ class LinkJointEncoder {
   }
 
   const JointLinkStats& stats() const { return stats_; }
-  /// Bytes the decoder discarded looking for a frame start.
+  /// Bytes the decoder discarded looking for a frame start, since start().
   std::uint32_t dropped_bytes() const { return decoder_.dropped_bytes(); }
 
  private:
-  // A request is 7 bytes; how long write_byte may wait for the transmitter
-  // is the UART driver's choice (bounded).
+  // A request the port refuses part of is cut short there: the joint
+  // controller drops it (bad CRC) and this period's read times out.
   void send_request() {
     answered_ = false;
     std::uint8_t f[joint_link::kRequestBytes];
     joint_link::encode_request(seq_, f);
-    for (const std::uint8_t b : f)
-      if (!uart_.write_byte(b)) ++stats_.tx_dropped;
+    for (const std::uint8_t b : f) {
+      if (!uart_.write_byte(b)) {
+        ++stats_.requests_dropped;
+        return;
+      }
+    }
   }
 
   Uart& uart_;
