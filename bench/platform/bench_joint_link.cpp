@@ -45,7 +45,7 @@ struct ReplayUart {
     b = answers[next++];
     return true;
   }
-  bool write_byte(std::uint8_t /*b*/) {
+  bool write(const std::uint8_t* /*p*/, int /*n*/) {
     // The request for answer k: serve it.
     if (next >= answers.size()) next = 0;
     end = next + jl::kAnswerBytes;

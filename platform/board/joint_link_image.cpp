@@ -1,10 +1,12 @@
 // The joint-link image: the embedded controller with the joint-limit term
 // (as mppi_vs_image_joint_term), but each period's joint reading comes over
 // UART0 from the joint controller (joint_link.hpp), its bytes moved by the
-// UART's interrupts (IrqCmsdkUart): one read() per period takes the answer
+// UART's interrupts (IrqCmsdkUart): each period's read() takes the answer
 // to the last request and sends the next, with the line faults of
-// scenario/joint_link_stream.hpp in the stream. Every answer carries the joint-term image's constant reading,
-// so the commands must hash to that image's value.
+// scenario/joint_link_stream.hpp in the stream. A period whose answer is not
+// in the ring yet waits for it (bounded; QEMU delivers in host time), which
+// only the first one needs. Every answer carries the joint-term image's
+// constant reading, so the commands must hash to that image's value.
 //
 // Run with the stream on the UART (board.joint_link_over_uart):
 //   qemu-system-arm -M mps2-an500 ... -serial stdio -kernel IMAGE < STREAM
@@ -26,13 +28,17 @@ using namespace mppi_vs;
 // The RX ring holds the whole stream: QEMU hands the UART the stream's next
 // byte as soon as the interrupt handler has taken the last one, so all of
 // it (3,520 bytes) arrives during the first periods, not one answer after
-// each request as from a real joint controller. A board needs one period's
-// worth, 256 bytes.
-constexpr std::uint32_t kRxRingBytes = 4096;
+// each request as from a real joint controller. A board needs two periods'
+// worth, 512 bytes (IrqCmsdkUart). MPPI_VS_JOINT_LINK_RX_RING overrides it,
+// to see the image fail with a ring too small for the stream.
+#ifndef MPPI_VS_JOINT_LINK_RX_RING
+#define MPPI_VS_JOINT_LINK_RX_RING 4096
+#endif
+constexpr std::uint32_t kRxRingBytes = MPPI_VS_JOINT_LINK_RX_RING;
 using Uart = platform::IrqCmsdkUart<kRxRingBytes>;
 
 scenario::EmbeddedController g_controller;  // static storage, as the other images
-Uart g_uart(platform::CmsdkUart::kUart0, platform::CmsdkUart::kUart0TxIrq);
+Uart g_uart(platform::Mmio{platform::cmsdk::kUart0}, platform::cmsdk::kUart0RxIrq, platform::cmsdk::kUart0TxIrq);
 platform::LinkJointEncoder<Uart> g_encoder(g_uart);
 
 // How long a period waits for its answer, in polls of an empty ring (about
@@ -54,7 +60,7 @@ extern "C" void mppi_vs_uart0_irq() { g_uart.service(); }
 int main() {
   platform::SysTickClock clock;
   clock.start();
-  g_uart.enable(115200, platform::CmsdkUart::kUart0RxIrq);
+  g_uart.enable(115200);
   if (scenario::configure_ibvs_case0(g_controller, kTask113Target, true) != Status::kOk) {
     std::printf("configure failed\n");
     return 2;

@@ -33,7 +33,7 @@ extern "C" void mppi_vs_default_irq() { fault("unexpected interrupt"); }
 extern "C" void mppi_vs_uart0_irq() __attribute__((weak, alias("mppi_vs_default_irq")));
 
 // Placed first in flash by picolibc's linker script (.data.init.enter).
-extern "C" __attribute__((section(".data.init.enter"), used)) const Handler __interrupt_vector[18] = {
+extern "C" __attribute__((section(".data.init.enter"), used)) const Handler __interrupt_vector[16 + 32] = {
     reinterpret_cast<Handler>(&__stack),
     _start,
     nmi_handler,
@@ -52,4 +52,35 @@ extern "C" __attribute__((section(".data.init.enter"), used)) const Handler __in
     unused_handler,     // SysTick (never enabled as an interrupt)
     mppi_vs_uart0_irq,  // IRQ 0: UART0 RX
     mppi_vs_uart0_irq,  // IRQ 1: UART0 TX
+    // IRQ 2..31 (the rest of the mps2's lines): unexpected.
+    unused_handler,
+    unused_handler,
+    unused_handler,
+    unused_handler,
+    unused_handler,
+    unused_handler,
+    unused_handler,
+    unused_handler,
+    unused_handler,
+    unused_handler,
+    unused_handler,
+    unused_handler,
+    unused_handler,
+    unused_handler,
+    unused_handler,
+    unused_handler,
+    unused_handler,
+    unused_handler,
+    unused_handler,
+    unused_handler,
+    unused_handler,
+    unused_handler,
+    unused_handler,
+    unused_handler,
+    unused_handler,
+    unused_handler,
+    unused_handler,
+    unused_handler,
+    unused_handler,
+    unused_handler,
 };

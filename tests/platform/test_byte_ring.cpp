@@ -13,7 +13,7 @@ TEST(ByteRing, KeepsOrderAcrossWrapArounds) {
   ByteRing<16> ring;
   std::uint8_t in = 0, out = 0;
   for (int round = 0; round < 100; ++round) {
-    const int n = 1 + round % 15;  // 1 to 15 bytes at a time, so the indices wrap at every offset
+    const int n = 1 + round % 15;  // 1 to 15 bytes at a time: the indices wrap many times, mid-batch
     for (int i = 0; i < n; ++i) ASSERT_TRUE(ring.push(in++));
     for (int i = 0; i < n; ++i) {
       std::uint8_t b = 0;

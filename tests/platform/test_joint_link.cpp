@@ -29,8 +29,10 @@ struct FakeUart {
     b = rx[next++];
     return true;
   }
-  bool write_byte(std::uint8_t b) {
-    tx.push_back(b);
+  bool refuse = false;  // a full transmit queue
+  bool write(const std::uint8_t* p, int n) {
+    if (refuse) return false;
+    tx.insert(tx.end(), p, p + n);
     return true;
   }
   void queue(const std::uint8_t* p, int n) { rx.insert(rx.end(), p, p + n); }
@@ -221,7 +223,9 @@ TEST(JointLinkScenario, StreamThroughThePortGivesTheConstantReadingCommands) {
   }
   ASSERT_EQ(corrupted + truncated, 13u);
   // Dropped: the noise (8 bytes), each truncated header (5) and each
-  // corrupted copy (55), none of which holds a frame start past its first byte.
+  // corrupted copy (55); every byte read is either dropped or in a good
+  // frame, so this checks that no byte went unaccounted for. A frame start
+  // inside a rejected frame would show in the bad-CRC count instead.
   const std::uint32_t dropped = 8 * noisy + 5 * truncated + 55 * corrupted;
   ASSERT_EQ(dropped, 495u);
 
@@ -295,4 +299,51 @@ TEST(JointLinkScenario, TheControlLoopCommandsZeroInAPeriodWithoutAGoodAnswer) {
   }
   EXPECT_EQ(enc.stats().bad_crc, 1u);
   EXPECT_EQ(enc.stats().timeouts, 1u);
+}
+
+// A request the byte port refuses is not sent (no half frame on the line),
+// is counted, and its period times out; the next one goes out.
+TEST(LinkJointEncoder, ARefusedRequestIsNotSentAndItsPeriodTimesOut) {
+  FakeUart uart;
+  platform::LinkJointEncoder<FakeUart> enc(uart);
+  uart.refuse = true;
+  enc.start();
+  EXPECT_TRUE(uart.tx.empty());
+  EXPECT_EQ(enc.stats().requests_dropped, 1u);
+  uart.refuse = false;
+  Vec6<double> q = Vec6<double>::Zero();
+  EXPECT_FALSE(enc.read(q));
+  EXPECT_EQ(enc.stats().timeouts, 1u);
+  std::uint8_t req[jl::kRequestBytes];
+  jl::encode_request(1, req);
+  EXPECT_EQ(uart.tx, std::vector<std::uint8_t>(req, req + jl::kRequestBytes));
+}
+
+// start() begins again: sequence 0, counts zero, and a frame cut off before
+// it does not spoil the first answer after it.
+TEST(LinkJointEncoder, StartBeginsAgain) {
+  FakeUart uart;
+  platform::LinkJointEncoder<FakeUart> enc(uart);
+  enc.start();
+  Vec6<double> q = Vec6<double>::Zero();
+  for (int k = 0; k < 3; ++k) {
+    const auto f = answer(static_cast<std::uint16_t>(k), some_joints());
+    uart.queue(f.data(), jl::kAnswerBytes);
+    ASSERT_TRUE(enc.read(q));
+  }
+  const auto cut = answer(3, some_joints());
+  uart.queue(cut.data(), 30);
+  enc.poll();
+  uart.tx.clear();
+  enc.start();
+  std::uint8_t req[jl::kRequestBytes];
+  jl::encode_request(0, req);
+  EXPECT_EQ(uart.tx, std::vector<std::uint8_t>(req, req + jl::kRequestBytes));
+  EXPECT_EQ(enc.stats().answers, 0u);
+  const auto a0 = answer(0, 2.0 * some_joints());
+  uart.queue(a0.data(), jl::kAnswerBytes);
+  ASSERT_TRUE(enc.read(q));
+  EXPECT_TRUE(same_bits(q, 2.0 * some_joints()));
+  EXPECT_EQ(enc.stats().bad_crc, 0u);  // the cut frame was forgotten, not resynchronised through
+  EXPECT_EQ(enc.stats().stale, 0u);
 }

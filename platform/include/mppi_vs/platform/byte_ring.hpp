@@ -13,6 +13,7 @@ namespace mppi_vs::platform {
 template <std::uint32_t N>
 class ByteRing {
   static_assert(N >= 2 && (N & (N - 1)) == 0, "N must be a power of two");
+  static_assert(std::atomic<std::uint32_t>::is_always_lock_free, "an interrupt handler cannot take a lock");
 
  public:
   /// Producer side. False (and counted) if the ring is full.
@@ -34,6 +35,12 @@ class ByteRing {
     b = buf_[t];
     tail_.store((t + 1) & (N - 1), std::memory_order_release);
     return true;
+  }
+  /// Producer side: bytes that push() will take now (only grows meanwhile).
+  std::uint32_t space() const {
+    const std::uint32_t used =
+        (head_.load(std::memory_order_relaxed) - tail_.load(std::memory_order_acquire)) & (N - 1);
+    return N - 1 - used;
   }
   /// Bytes the producer could not store (ever; written by the producer only).
   std::uint32_t overflows() const { return overflows_.load(std::memory_order_relaxed); }

@@ -6,8 +6,8 @@
 // Byte port (any type with these members): it must buffer what the line
 // brings between two reads, as the board's IrqCmsdkUart does with its
 // interrupt-filled ring; neither call may wait.
-//   bool read_byte(std::uint8_t& b);   false if no byte is waiting
-//   bool write_byte(std::uint8_t b);   false if it cannot take the byte
+//   bool read_byte(std::uint8_t& b);           false if no byte is waiting
+//   bool write(const std::uint8_t* p, int n);  all n bytes queued, or none
 #pragma once
 
 #include <cstdint>
@@ -27,7 +27,8 @@ struct JointLinkStats {
 
 /// kMaxBytesPerPoll bounds the work of one poll(). The default is more than
 /// the line carries in a period (230 bytes at 115200 baud and 20 ms), so one
-/// poll per period takes all of it, noise and late answers included.
+/// poll per period reaches the answer through whatever noise and late
+/// answers came before it.
 template <class Uart, int kMaxBytesPerPoll = 256>
 class LinkJointEncoder {
  public:
@@ -43,7 +44,7 @@ class LinkJointEncoder {
   }
 
   /// Takes the bytes waiting (at most kMaxBytesPerPoll), up to the answer
-  /// to the outstanding request; the bytes after it stay in the UART.
+  /// to the outstanding request; the bytes after it stay in the byte port.
   void poll() {
     for (int i = 0; i < kMaxBytesPerPoll && !answered_; ++i) {
       std::uint8_t b = 0;
@@ -83,18 +84,12 @@ class LinkJointEncoder {
   std::uint32_t dropped_bytes() const { return decoder_.dropped_bytes(); }
 
  private:
-  // A request the port refuses part of is cut short there: the joint
-  // controller drops it (bad CRC) and this period's read times out.
+  // A refused request is not sent at all: this period's read times out.
   void send_request() {
     answered_ = false;
     std::uint8_t f[joint_link::kRequestBytes];
     joint_link::encode_request(seq_, f);
-    for (const std::uint8_t b : f) {
-      if (!uart_.write_byte(b)) {
-        ++stats_.requests_dropped;
-        return;
-      }
-    }
+    if (!uart_.write(f, joint_link::kRequestBytes)) ++stats_.requests_dropped;
   }
 
   Uart& uart_;

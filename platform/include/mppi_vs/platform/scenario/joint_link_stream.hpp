@@ -14,8 +14,8 @@ namespace mppi_vs::scenario {
 /// The faults written, and so the bad-CRC and stale counts the board must
 /// see, provided no rejected frame holds a frame start (A5 5A 81) past its
 /// first byte, which would count once more. That holds for the joint-term
-/// reading the scenario uses: test_joint_link.cpp checks the dropped bytes,
-/// which such a start would change.
+/// reading the scenario uses: test_joint_link.cpp derives the counts from
+/// the residues below and compares.
 struct JointLinkFaults {
   std::uint32_t bad_crc = 0;
   std::uint32_t stale = 0;
