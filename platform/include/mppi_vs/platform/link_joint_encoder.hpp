@@ -22,7 +22,7 @@ struct JointLinkStats {
   std::uint32_t stale = 0;             ///< good answers with another sequence number (a late one), ignored
   std::uint32_t bad_crc = 0;           ///< frame starts (sync and type) whose CRC failed
   std::uint32_t timeouts = 0;          ///< periods whose request got no answer in time
-  std::uint32_t requests_dropped = 0;  ///< requests the byte port refused (cut short)
+  std::uint32_t requests_dropped = 0;  ///< requests the byte port refused (not sent)
 };
 
 /// kMaxBytesPerPoll bounds the work of one poll(). The default is more than
