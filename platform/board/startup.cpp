@@ -33,54 +33,23 @@ extern "C" void mppi_vs_default_irq() { fault("unexpected interrupt"); }
 extern "C" void mppi_vs_uart0_irq() __attribute__((weak, alias("mppi_vs_default_irq")));
 
 // Placed first in flash by picolibc's linker script (.data.init.enter).
+// clang-format off
 extern "C" __attribute__((section(".data.init.enter"), used)) const Handler __interrupt_vector[16 + 32] = {
-    reinterpret_cast<Handler>(&__stack),
-    _start,
-    nmi_handler,
-    hard_fault_handler,
-    mem_manage_handler,
-    bus_fault_handler,
-    usage_fault_handler,
-    nullptr,
-    nullptr,
-    nullptr,
-    nullptr,
-    unused_handler,  // SVCall
-    unused_handler,  // debug monitor
+    reinterpret_cast<Handler>(&__stack), _start,
+    nmi_handler, hard_fault_handler, mem_manage_handler, bus_fault_handler, usage_fault_handler,
+    nullptr, nullptr, nullptr, nullptr,
+    unused_handler,     // SVCall
+    unused_handler,     // debug monitor
     nullptr,
     unused_handler,     // PendSV
     unused_handler,     // SysTick (never enabled as an interrupt)
     mppi_vs_uart0_irq,  // IRQ 0: UART0 RX
     mppi_vs_uart0_irq,  // IRQ 1: UART0 TX
     // IRQ 2..31 (the rest of the mps2's lines): unexpected.
-    unused_handler,
-    unused_handler,
-    unused_handler,
-    unused_handler,
-    unused_handler,
-    unused_handler,
-    unused_handler,
-    unused_handler,
-    unused_handler,
-    unused_handler,
-    unused_handler,
-    unused_handler,
-    unused_handler,
-    unused_handler,
-    unused_handler,
-    unused_handler,
-    unused_handler,
-    unused_handler,
-    unused_handler,
-    unused_handler,
-    unused_handler,
-    unused_handler,
-    unused_handler,
-    unused_handler,
-    unused_handler,
-    unused_handler,
-    unused_handler,
-    unused_handler,
-    unused_handler,
-    unused_handler,
+    unused_handler, unused_handler, unused_handler, unused_handler, unused_handler, unused_handler,
+    unused_handler, unused_handler, unused_handler, unused_handler, unused_handler, unused_handler,
+    unused_handler, unused_handler, unused_handler, unused_handler, unused_handler, unused_handler,
+    unused_handler, unused_handler, unused_handler, unused_handler, unused_handler, unused_handler,
+    unused_handler, unused_handler, unused_handler, unused_handler, unused_handler, unused_handler,
 };
+// clang-format on
