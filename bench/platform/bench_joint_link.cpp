@@ -21,7 +21,7 @@ void BM_JointLinkDecodeAnswer(benchmark::State& state) {
   jl::AnswerDecoder d;
   for (auto _ : state) {
     int answers = 0;
-    for (const std::uint8_t b : f) answers += d.feed(b) == jl::AnswerDecoder::Event::kAnswer;
+    for (const std::uint8_t b : f) answers += d.feed(b) == jl::AnswerDecoder::Event::kFrame;
     benchmark::DoNotOptimize(answers);
   }
   state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) * jl::kAnswerBytes);

@@ -8,6 +8,7 @@
 #include <memory>
 #include <vector>
 
+#include "fake_uart.hpp"
 #include "mppi_vs/firmware/control_loop.hpp"
 #include "mppi_vs/platform/link_joint_encoder.hpp"
 #include "mppi_vs/platform/ports.hpp"
@@ -19,24 +20,7 @@ using namespace mppi_vs;
 namespace jl = platform::joint_link;
 
 namespace {
-// Bytes in, bytes out; the receiver gives what the test queued.
-struct FakeUart {
-  std::vector<std::uint8_t> rx;
-  std::size_t next = 0;
-  std::vector<std::uint8_t> tx;
-  bool read_byte(std::uint8_t& b) {
-    if (next >= rx.size()) return false;
-    b = rx[next++];
-    return true;
-  }
-  bool refuse = false;  // a full transmit queue
-  bool write(const std::uint8_t* p, int n) {
-    if (refuse) return false;
-    tx.insert(tx.end(), p, p + n);
-    return true;
-  }
-  void queue(const std::uint8_t* p, int n) { rx.insert(rx.end(), p, p + n); }
-};
+using test::FakeUart;
 
 Vec6<double> some_joints() { return (Vec6<double>() << 0.31, -0.12, 0.05, 1.2, -0.4, 2.9).finished(); }
 
@@ -57,7 +41,7 @@ Decoded decode(jl::AnswerDecoder& d, const std::vector<std::uint8_t>& bytes) {
   for (const std::uint8_t b : bytes) {
     const auto e = d.feed(b);
     if (e == jl::AnswerDecoder::Event::kBadCrc) ++out.bad_crc;
-    if (e != jl::AnswerDecoder::Event::kAnswer) continue;
+    if (e != jl::AnswerDecoder::Event::kFrame) continue;
     out.seqs.push_back(d.sequence());
     out.joints.push_back(d.joints());
   }

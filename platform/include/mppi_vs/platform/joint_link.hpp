@@ -2,15 +2,20 @@
 // robot's joint controller. Each period the board sends a request with a
 // sequence number; the joint controller answers with the six joint positions
 // it measured, echoing the number, so that a late answer to an earlier
-// request is recognised as stale instead of being used as current.
+// request is recognised as stale instead of being used as current. After
+// computing the period's command the board sends it in a command frame with
+// its own number, so the joint controller can tell a lost command by a gap.
 //
 // Frames, little-endian, CRC-16/CCITT-FALSE (poly 0x1021, init 0xFFFF, no
 // reflection) over the bytes from the type to the last payload byte:
-//   request  A5 5A 01 seq(u16)                          crc(u16)   7 bytes
-//   answer   A5 5A 81 seq(u16) q0..q5 (IEEE-754 binary64) crc(u16) 55 bytes
-// q0..q2 in metres, q3..q5 in radians (the Afma6 joints, afma6.hpp). Doubles
-// travel as their bits, so the board gets exactly the joint controller's
-// values; the controller's observe_joints() decides whether they are sane.
+//   request  A5 5A 01 seq(u16)                            crc(u16)   7 bytes
+//   answer   A5 5A 81 seq(u16) q0..q5 (IEEE-754 binary64) crc(u16)  55 bytes
+//   command  A5 5A 02 seq(u16) v0..v5 (IEEE-754 binary32) crc(u16)  31 bytes
+// q0..q2 in metres, q3..q5 in radians (the Afma6 joints, afma6.hpp); v the
+// camera twist (vx, vy, vz [m/s], wx, wy, wz [rad/s]) in the camera frame,
+// the firmware's float command. Values travel as their bits, so each side
+// gets exactly the other's values; the receiver decides whether they are
+// sane (observe_joints() on the board).
 //
 // Pure byte handling: no clock, no I/O, no allocation, bounded work per byte.
 #pragma once
@@ -23,9 +28,12 @@
 namespace mppi_vs::platform::joint_link {
 
 inline constexpr std::uint8_t kSync0 = 0xA5, kSync1 = 0x5A;
-inline constexpr std::uint8_t kTypeRequest = 0x01, kTypeAnswer = 0x81;
+inline constexpr std::uint8_t kTypeRequest = 0x01, kTypeAnswer = 0x81, kTypeCommand = 0x02;
 inline constexpr int kRequestBytes = 7;
 inline constexpr int kAnswerBytes = 55;
+inline constexpr int kCommandBytes = 31;
+/// Sync, type and sequence before the payload; the CRC after it.
+inline constexpr int kHeaderBytes = 5, kFrameOverheadBytes = 7;
 
 /// CRC-16/CCITT-FALSE of n bytes, continuing from crc.
 inline std::uint16_t crc16(const std::uint8_t* p, int n, std::uint16_t crc = 0xFFFFu) {
@@ -47,6 +55,18 @@ inline void put_f64(std::uint8_t* p, double v) {
   std::uint64_t bits = 0;
   std::memcpy(&bits, &v, sizeof bits);
   for (int i = 0; i < 8; ++i) p[i] = static_cast<std::uint8_t>(bits >> (8 * i));
+}
+inline void put_f32(std::uint8_t* p, float v) {
+  std::uint32_t bits = 0;
+  std::memcpy(&bits, &v, sizeof bits);
+  for (int i = 0; i < 4; ++i) p[i] = static_cast<std::uint8_t>(bits >> (8 * i));
+}
+inline float get_f32(const std::uint8_t* p) {
+  std::uint32_t bits = 0;
+  for (int i = 0; i < 4; ++i) bits |= static_cast<std::uint32_t>(p[i]) << (8 * i);
+  float v = 0.0f;
+  std::memcpy(&v, &bits, sizeof v);
+  return v;
 }
 inline double get_f64(const std::uint8_t* p) {
   std::uint64_t bits = 0;
@@ -76,47 +96,57 @@ inline void encode_answer(std::uint16_t seq, const Vec6<double>& q, std::uint8_t
   detail::seal(out, kAnswerBytes, kTypeAnswer, seq);
 }
 
-/// Finds answers in a byte stream, one byte at a time. After a bad CRC it
-/// looks for the next frame start inside the bytes it already has, so a
-/// spurious sync pattern in line noise does not cost the frame behind it.
-class AnswerDecoder {
- public:
-  enum class Event : std::uint8_t { kNone, kAnswer, kBadCrc };
+/// The board's command number seq: camera twist v [m/s, rad/s].
+inline void encode_command(std::uint16_t seq, const Vec6<float>& v, std::uint8_t (&out)[kCommandBytes]) {
+  for (int i = 0; i < 6; ++i) detail::put_f32(out + 5 + 4 * i, v(i));
+  detail::seal(out, kCommandBytes, kTypeCommand, seq);
+}
 
-  /// Takes one byte; kAnswer when it completes a frame with a good CRC (then
-  /// sequence() and joints() hold it), kBadCrc when it completes a bad one.
+/// Finds the frames of one type in a byte stream, one byte at a time; bytes
+/// of other frames count as noise. After a bad CRC it looks for the next
+/// frame start inside the bytes it already has, so a spurious sync pattern
+/// in line noise does not cost the frame behind it.
+template <std::uint8_t kType, int kBytes>
+class FrameDecoder {
+ public:
+  static constexpr int kPayloadBytes = kBytes - kFrameOverheadBytes;
+  enum class Event : std::uint8_t { kNone, kFrame, kBadCrc };
+
+  /// Takes one byte; kFrame when it completes a frame with a good CRC (then
+  /// sequence() and payload() hold it until the next kFrame), kBadCrc when it
+  /// completes a bad one.
   Event feed(std::uint8_t b) {
     buf_[n_++] = b;
     if (!prefix_ok(0)) {
       drop_to_next_start(1);
       return Event::kNone;
     }
-    if (n_ < kAnswerBytes) return Event::kNone;
-    const bool good = crc16(buf_ + 2, kAnswerBytes - 4) == detail::get_u16(buf_ + kAnswerBytes - 2);
+    if (n_ < kBytes) return Event::kNone;
+    const bool good = crc16(buf_ + 2, kBytes - 4) == detail::get_u16(buf_ + kBytes - 2);
     if (!good) {
       drop_to_next_start(1);
       return Event::kBadCrc;
     }
     seq_ = detail::get_u16(buf_ + 3);
-    for (int i = 0; i < 6; ++i) q_(i) = detail::get_f64(buf_ + 5 + 8 * i);
+    std::memcpy(payload_, buf_ + kHeaderBytes, kPayloadBytes);
     n_ = 0;
-    return Event::kAnswer;
+    return Event::kFrame;
   }
   std::uint16_t sequence() const { return seq_; }
-  const Vec6<double>& joints() const { return q_; }
-  /// Bytes discarded while looking for a frame start (line noise, or the
-  /// bytes of a frame with a bad CRC before the next start).
+  const std::uint8_t* payload() const { return payload_; }
+  /// Bytes discarded while looking for a frame start (line noise, other
+  /// frames, or the bytes of a frame with a bad CRC before the next start).
   std::uint32_t dropped_bytes() const { return dropped_; }
 
  private:
-  // Whether buf_[from, n_) can begin an answer: the sync and type bytes so far.
+  // Whether buf_[from, n_) can begin a frame: the sync and type bytes so far.
   bool prefix_ok(int from) const {
-    const std::uint8_t head[3] = {kSync0, kSync1, kTypeAnswer};
+    const std::uint8_t head[3] = {kSync0, kSync1, kType};
     for (int i = 0; i < 3 && from + i < n_; ++i)
       if (buf_[from + i] != head[i]) return false;
     return true;
   }
-  // Drops bytes up to the first position >= from that can begin an answer.
+  // Drops bytes up to the first position >= from that can begin a frame.
   void drop_to_next_start(int from) {
     int s = from;
     while (s < n_ && !prefix_ok(s)) ++s;
@@ -125,11 +155,35 @@ class AnswerDecoder {
     std::memmove(buf_, buf_ + s, static_cast<std::size_t>(n_));
   }
 
-  std::uint8_t buf_[kAnswerBytes] = {};
+  std::uint8_t buf_[kBytes] = {};
+  std::uint8_t payload_[kPayloadBytes] = {};
   int n_ = 0;
   std::uint16_t seq_ = 0;
-  Vec6<double> q_ = Vec6<double>::Zero();
   std::uint32_t dropped_ = 0;
 };
+
+/// The board's side: answers, with the joints [m, rad] of the last one.
+class AnswerDecoder : public FrameDecoder<kTypeAnswer, kAnswerBytes> {
+ public:
+  Vec6<double> joints() const {
+    Vec6<double> q;
+    for (int i = 0; i < 6; ++i) q(i) = detail::get_f64(payload() + 8 * i);
+    return q;
+  }
+};
+
+/// The joint controller's side: commands, with the twist [m/s, rad/s] of the
+/// last one.
+class CommandDecoder : public FrameDecoder<kTypeCommand, kCommandBytes> {
+ public:
+  Vec6<float> twist() const {
+    Vec6<float> v;
+    for (int i = 0; i < 6; ++i) v(i) = detail::get_f32(payload() + 4 * i);
+    return v;
+  }
+};
+
+/// The joint controller's side: requests (sequence() only).
+using RequestDecoder = FrameDecoder<kTypeRequest, kRequestBytes>;
 
 }  // namespace mppi_vs::platform::joint_link

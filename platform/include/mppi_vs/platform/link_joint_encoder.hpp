@@ -51,7 +51,7 @@ class LinkJointEncoder {
       if (!uart_.read_byte(b)) return;
       const auto e = decoder_.feed(b);
       if (e == joint_link::AnswerDecoder::Event::kBadCrc) ++stats_.bad_crc;
-      if (e != joint_link::AnswerDecoder::Event::kAnswer) continue;
+      if (e != joint_link::AnswerDecoder::Event::kFrame) continue;
       if (decoder_.sequence() != seq_) {
         ++stats_.stale;
         continue;
