@@ -64,6 +64,6 @@ if(MPPI_VS_CROSS_HASH_CHECK)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_joint_link_image.sh
                    ${PROJECT_SOURCE_DIR}/build/host-release/sim_host/mppi_vs_joint_link_stream
                    $<TARGET_FILE:mppi_vs_image_joint_link> ${CMAKE_CURRENT_BINARY_DIR}/joint_link)
-  set_tests_properties(board.joint_link_over_uart PROPERTIES PASS_REGULAR_EXPRESSION "REQUESTS_OK"
+  set_tests_properties(board.joint_link_over_uart PROPERTIES PASS_REGULAR_EXPRESSION "BOARD_OUTPUT_OK"
                         FAIL_REGULAR_EXPRESSION "MISMATCH;FAULT;status=([^o]|o[^k])")
 endif()

@@ -1,23 +1,26 @@
 // The joint-link image: the embedded controller with the joint-limit term
-// (as mppi_vs_image_joint_term), but each period's joint reading comes over
-// UART0 from the joint controller (joint_link.hpp), its bytes moved by the
-// UART's interrupts (IrqCmsdkUart): each period's read() takes the answer
-// to the last request and sends the next, with the line faults of
-// scenario/joint_link_stream.hpp in the stream. A period whose answer is not
-// in the ring yet waits for it (bounded; QEMU delivers in host time), which
-// only the first one needs. Every answer carries the joint-term image's
-// constant reading, so the commands must hash to that image's value.
+// (as mppi_vs_image_joint_term), talking to the joint controller over UART0
+// (joint_link.hpp), its bytes moved by the UART's interrupts
+// (IrqCmsdkUart). Each period's read() takes the answer to the last request
+// and sends the next, with the line faults of scenario/joint_link_stream.hpp
+// in the stream; after the step the period's command goes out in a command
+// frame (LinkVelocityActuator). A period whose answer is not in the ring yet
+// waits for it (bounded; QEMU delivers in host time), which only the first
+// one needs. Every answer carries the joint-term image's constant reading,
+// so the commands must hash to that image's value, here and on the host
+// that decodes them from the line.
 //
 // Run with the stream on the UART (board.joint_link_over_uart):
-//   qemu-system-arm -M mps2-an500 ... -serial stdio -kernel IMAGE < STREAM
+//   qemu-system-arm -M mps2-an500 ... -serial stdio -kernel IMAGE < STREAM > OUT
 // Prints the link counts against the stream's and the hash; exits 0 if both
-// match, 1 if not, 2 if a period failed.
+// match, 1 if not, 2 if a period failed. OUT holds the requests and commands.
 #include <cinttypes>
 #include <cstdio>
 
 #include "mppi_vs/platform/board/cmsdk_uart.hpp"
 #include "mppi_vs/platform/board/systick_clock.hpp"
 #include "mppi_vs/platform/link_joint_encoder.hpp"
+#include "mppi_vs/platform/link_velocity_actuator.hpp"
 #include "mppi_vs/platform/scenario/configs.hpp"
 #include "mppi_vs/platform/scenario/joint_link_stream.hpp"
 #include "mppi_vs/platform/scenario/task113.inc"
@@ -40,6 +43,7 @@ using Uart = platform::IrqCmsdkUart<kRxRingBytes>;
 scenario::EmbeddedController g_controller;  // static storage, as the other images
 Uart g_uart(platform::Mmio{platform::cmsdk::kUart0}, platform::cmsdk::kUart0RxIrq, platform::cmsdk::kUart0TxIrq);
 platform::LinkJointEncoder<Uart> g_encoder(g_uart);
+platform::LinkVelocityActuator<Uart> g_actuator(g_uart);
 
 // How long a period waits for its answer, in polls of an empty ring (about
 // 20 instructions each). The bytes come from QEMU's I/O thread in host time:
@@ -66,6 +70,7 @@ int main() {
     return 2;
   }
   g_encoder.start();
+  g_actuator.start();
   Vec6<double> q = Vec6<double>::Zero();
   int waited = 0;  // periods whose answer was not in the ring when the period began
   const scenario::ReplayResult r = scenario::replay_reading_joints(
@@ -79,18 +84,23 @@ int main() {
           if ((i & 0xFFFu) == 0) clock.now_ticks();  // keep the 24-bit SysTick extension current
         }
         return g_encoder.read(q) ? &q : nullptr;
-      });
+      },
+      [](int, const Vec6<float>& v) { g_actuator.send(v); });
   const platform::JointLinkStats& s = g_encoder.stats();
   const scenario::JointLinkFaults want = expected_faults();
+  const platform::CommandLinkStats& cmd = g_actuator.stats();
   const std::uint32_t lost = g_uart.rx_lost();
-  const bool link_ok = s.answers == static_cast<std::uint32_t>(kTask113Steps) && s.timeouts == 0 &&
-                       s.bad_crc == want.bad_crc && s.stale == want.stale && s.requests_dropped == 0 && lost == 0;
+  const auto n = static_cast<std::uint32_t>(kTask113Steps);
+  const bool link_ok = s.answers == n && s.timeouts == 0 && s.bad_crc == want.bad_crc && s.stale == want.stale &&
+                       s.requests_dropped == 0 && lost == 0 && cmd.sent == n && cmd.dropped == 0 && cmd.non_finite == 0;
   std::printf("config=embedded with the joint-limit term, joints over UART0 (interrupts) steps=%d status=%s\n", r.steps,
               to_string(r.status));
   std::printf("link answers=%" PRIu32 " timeouts=%" PRIu32 " bad_crc=%" PRIu32 " (stream %" PRIu32 ") stale=%" PRIu32
               " (stream %" PRIu32 ") dropped_bytes=%" PRIu32 " requests_dropped=%" PRIu32 " rx_lost=%" PRIu32 " %s\n",
               s.answers, s.timeouts, s.bad_crc, want.bad_crc, s.stale, want.stale, g_encoder.dropped_bytes(),
               s.requests_dropped, lost, link_ok ? "LINK_OK" : "LINK_MISMATCH");
+  std::printf("commands sent=%" PRIu32 " dropped=%" PRIu32 " non_finite=%" PRIu32 "\n", cmd.sent, cmd.dropped,
+              cmd.non_finite);
   std::printf("periods that waited for their answer=%d (the first waits for the link to come up)\n", waited);
   std::printf("hash=%016" PRIx64 " expected=%016" PRIx64 " %s\n", r.hash, kTask113HashJointTerm,
               r.hash == kTask113HashJointTerm ? "MATCH" : "MISMATCH");

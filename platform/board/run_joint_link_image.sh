@@ -1,24 +1,22 @@
 #!/usr/bin/env bash
 # board.joint_link_over_uart: the host tool writes the joint controller's
 # byte stream; the joint-link image runs under QEMU with it on UART0
-# (-serial stdio: the stream in, the image's requests out; the image's own
-# report comes through semihosting on stderr). Passes if QEMU exits 0 (link
-# counts and command hash match, joint_link_image.cpp) and the requests are
-# byte for byte the ones the tool expects.
+# (-serial stdio: the stream in, the image's requests and commands out; the
+# image's own report comes through semihosting on stderr). Passes if QEMU
+# exits 0 (link counts and command hash match, joint_link_image.cpp) and the
+# tool, reading the board's output as the joint controller would, finds the
+# requests and commands in order with the commands hashing to the same value.
 #   run_joint_link_image.sh STREAM_TOOL IMAGE WORKDIR
 set -euo pipefail
 tool=$1 image=$2 dir=$3
 mkdir -p "$dir"
 [ -x "$tool" ] || { echo "needs the host-release build: $tool not found"; exit 1; }
-"$tool" "$dir/stream.bin" "$dir/expected_requests.bin"
+"$tool" "$dir/stream.bin"
 rc=0
 timeout 120 qemu-system-arm -M mps2-an500 -display none -monitor none -serial stdio \
   -semihosting-config enable=on,target=native -icount shift=0,align=off,sleep=off \
-  -kernel "$image" <"$dir/stream.bin" >"$dir/requests.bin" || rc=$?
+  -kernel "$image" <"$dir/stream.bin" >"$dir/board_output.bin" || rc=$?
 echo "image exit status $rc"
-if ! cmp "$dir/expected_requests.bin" "$dir/requests.bin"; then
-  echo "requests: MISMATCH ($(wc -c <"$dir/requests.bin") bytes)"
-  exit 1
-fi
+"$tool" --check "$dir/board_output.bin" || exit 1
 [ "$rc" -eq 0 ] || exit 1
-echo "REQUESTS_OK ($(wc -c <"$dir/requests.bin") bytes)"
+echo "BOARD_OUTPUT_OK"

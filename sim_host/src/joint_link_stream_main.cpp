@@ -1,46 +1,65 @@
-// mppi_vs_joint_link_stream: writes the joint controller's side of the board
-// image's joint-link scenario (scenario/joint_link_stream.hpp): the answers
-// to the board's requests over the built-in scenario's periods, with their
-// line faults, as raw bytes for QEMU's UART (-serial stdio < STREAM), and,
-// if asked, the requests the board must send: 0..n, the last one after the
-// last period.
+// mppi_vs_joint_link_stream: the joint controller's side of the board
+// image's joint-link scenario (scenario/joint_link_stream.hpp).
 //
-//   mppi_vs_joint_link_stream STREAM.bin [REQUESTS.bin]
+//   mppi_vs_joint_link_stream STREAM.bin
+//     writes the answers to the board's requests over the built-in
+//     scenario's periods, with their line faults, as raw bytes for QEMU's
+//     UART (-serial stdio < STREAM);
+//   mppi_vs_joint_link_stream --check BOARD_OUTPUT.bin
+//     reads what the board sent (-serial stdio > BOARD_OUTPUT): it must be
+//     the requests and commands in order, every frame good, and the commands
+//     decoded from the line must hash to the joint-term image's value.
+//     Prints MATCH and exits 0 if so.
+#include <cinttypes>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
+#include <iterator>
+#include <vector>
 
 #include "mppi_vs/platform/scenario/configs.hpp"
 #include "mppi_vs/platform/scenario/joint_link_stream.hpp"
 #include "mppi_vs/platform/scenario/task113.inc"
 
 namespace {
-bool write_requests(const char* path, int n) {
-  namespace jl = mppi_vs::platform::joint_link;
-  std::ofstream out(path, std::ios::binary);
-  for (int k = 0; k <= n; ++k) {
-    std::uint8_t f[jl::kRequestBytes];
-    jl::encode_request(static_cast<std::uint16_t>(k), f);
-    out.write(reinterpret_cast<const char*>(f), jl::kRequestBytes);
-  }
-  out.close();
-  return static_cast<bool>(out);
-}
-}  // namespace
+using namespace mppi_vs;
 
-int main(int argc, char** argv) {
-  using namespace mppi_vs;
-  if (argc != 2 && argc != 3) {
-    std::fprintf(stderr, "usage: mppi_vs_joint_link_stream STREAM.bin [REQUESTS.bin]\n");
-    return 2;
-  }
-  std::ofstream out(argv[1], std::ios::binary);
+int write_stream(const char* path) {
+  std::ofstream out(path, std::ios::binary);
   const scenario::JointLinkFaults f = scenario::write_joint_link_answers(
       kTask113Steps, scenario::joint_term_reading(), [&](std::uint8_t b) { out.put(static_cast<char>(b)); });
   out.close();
-  if (!out || (argc == 3 && !write_requests(argv[2], kTask113Steps))) {
-    std::fprintf(stderr, "mppi_vs_joint_link_stream: cannot write the output\n");
+  if (!out) {
+    std::fprintf(stderr, "mppi_vs_joint_link_stream: cannot write %s\n", path);
     return 1;
   }
   std::printf("answers=%d bad_crc=%u stale=%u\n", kTask113Steps, f.bad_crc, f.stale);
   return 0;
+}
+
+int check_output(const char* path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    std::fprintf(stderr, "mppi_vs_joint_link_stream: cannot read %s\n", path);
+    return 1;
+  }
+  const std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  const scenario::BoardOutputCheck c = scenario::check_board_output(bytes.data(), bytes.size(), kTask113Steps);
+  const bool hash_ok = c.ok && c.command_hash == kTask113HashJointTerm;
+  std::printf("board output: %zu bytes, requests=%d commands=%d", bytes.size(), c.requests, c.commands);
+  if (!c.ok) {
+    std::printf(" MISMATCH: %s at byte %zu\n", c.error, c.error_at);
+    return 1;
+  }
+  std::printf(" commands' hash from the line=%016" PRIx64 " expected=%016" PRIx64 " %s\n", c.command_hash,
+              static_cast<std::uint64_t>(kTask113HashJointTerm), hash_ok ? "MATCH" : "MISMATCH");
+  return hash_ok ? 0 : 1;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc == 2 && std::strcmp(argv[1], "--check") != 0) return write_stream(argv[1]);
+  if (argc == 3 && std::strcmp(argv[1], "--check") == 0) return check_output(argv[2]);
+  std::fprintf(stderr, "usage: mppi_vs_joint_link_stream STREAM.bin | --check BOARD_OUTPUT.bin\n");
+  return 2;
 }

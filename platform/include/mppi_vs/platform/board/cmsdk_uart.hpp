@@ -89,7 +89,8 @@ class CmsdkUart {
 /// side and never wait. kRxBytes - 1 must hold what arrives between two
 /// reads: on a board two periods of the line (230 bytes each at 115200 baud
 /// and 20 ms, since poll() leaves the bytes after an answer for the next
-/// period), so 512.
+/// period), so 512. kTxBytes - 1 must hold what one period sends: the
+/// joint link's request and command, 38 bytes (joint_link.hpp).
 template <std::uint32_t kRxBytes, std::uint32_t kTxBytes = 64, class Regs = Mmio, class Irq = Nvic>
 class IrqCmsdkUart {
  public:

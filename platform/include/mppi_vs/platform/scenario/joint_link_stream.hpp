@@ -2,12 +2,15 @@
 // board's requests 0..n-1, each carrying the same joints, with line faults
 // in front of some of them. The host writes the stream to a file
 // (mppi_vs_joint_link_stream), the board image reads it over its UART, and
-// both use the counts returned here as the expected link statistics.
+// both use the counts returned here as the expected link statistics. The
+// host then reads what the board sent back (check_board_output).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 #include "mppi_vs/platform/joint_link.hpp"
+#include "mppi_vs/platform/scenario/replay.hpp"
 
 namespace mppi_vs::scenario {
 
@@ -64,6 +67,58 @@ JointLinkFaults write_joint_link_answers(int n, const Vec6<double>& q, Emit&& em
     put(f, jl::kAnswerBytes);
   }
   return faults;
+}
+
+/// What the board put on the line, read strictly.
+struct BoardOutputCheck {
+  bool ok = false;
+  int requests = 0;
+  int commands = 0;
+  std::uint64_t command_hash = 0;  ///< FNV-1a of the commands' float bits, as replay() hashes them
+  std::size_t error_at = 0;        ///< byte offset of the first frame that is wrong, if !ok
+  const char* error = "";
+};
+
+/// Reads the board's output over n periods; it must be exactly request 0,
+/// then for each period k request k + 1 and command k (the encoder port
+/// sends the next request before the step, the actuator port the command
+/// after it), every frame with a good CRC and no other byte. The commands'
+/// hash then must equal the board's own replay hash.
+inline BoardOutputCheck check_board_output(const std::uint8_t* p, std::size_t size, int n) {
+  namespace jl = platform::joint_link;
+  BoardOutputCheck c;
+  const auto fail = [&c](const char* why) {
+    c.error = why;
+    return c;
+  };
+  Fnv1a hash;
+  std::size_t at = 0;
+  for (int e = 0; e <= 2 * n; ++e) {
+    const bool command = e > 0 && e % 2 == 0;
+    const int len = command ? jl::kCommandBytes : jl::kRequestBytes;
+    const auto seq = static_cast<std::uint16_t>(command ? e / 2 - 1 : (e + 1) / 2);
+    c.error_at = at;
+    if (size - at < static_cast<std::size_t>(len)) return fail("output ends early");
+    const std::uint8_t* f = p + at;
+    if (f[0] != jl::kSync0 || f[1] != jl::kSync1 || f[2] != (command ? jl::kTypeCommand : jl::kTypeRequest))
+      return fail("not the expected frame type");
+    if (jl::crc16(f + 2, len - 4) != jl::detail::get_u16(f + len - 2)) return fail("bad CRC");
+    if (jl::detail::get_u16(f + 3) != seq) return fail("out of sequence");
+    if (command) {
+      float v[6];
+      for (int i = 0; i < 6; ++i) v[i] = jl::detail::get_f32(f + jl::kHeaderBytes + 4 * i);
+      hash.add(v, sizeof v);
+      ++c.commands;
+    } else {
+      ++c.requests;
+    }
+    at += static_cast<std::size_t>(len);
+  }
+  c.error_at = at;
+  c.command_hash = hash.h;
+  if (at != size) return fail("bytes after the last command");
+  c.ok = true;
+  return c;
 }
 
 }  // namespace mppi_vs::scenario

@@ -60,6 +60,10 @@ struct ReplayResult {
 
 /// No joint port: replay_reading_joints() then calls no observe_joints.
 struct NoJointSource {};
+/// No actuator: the commands are only hashed.
+struct NoCommandSink {
+  void operator()(int, const Vec6<float>&) const {}
+};
 
 /// Replays n steps the way the control loop runs them: reset with the first
 /// good period, then per period observe the previous executed twist and
@@ -68,9 +72,11 @@ struct NoJointSource {};
 /// for observe_joints, or nullptr for none (the period then commands zero
 /// with kNoJointReading, as the control loop does); it is called before the
 /// period's clock starts, so waiting for a reading is not counted.
-template <class Controller, class Clock, class JointSource>
+/// send(k, v) gets period k's command v [m/s, rad/s] (zero in a failed
+/// period) after the period's clock stops, as an actuator port would.
+template <class Controller, class Clock, class JointSource, class CommandSink = NoCommandSink>
 ReplayResult replay_reading_joints(Controller& controller, const Step* steps, int n, Clock&& clock,
-                                   JointSource&& joints) {
+                                   JointSource&& joints, CommandSink&& send = CommandSink{}) {
   constexpr bool kReadsJoints = !std::is_same_v<std::decay_t<JointSource>, NoJointSource>;
   ReplayResult r;
   Fnv1a hash;
@@ -90,6 +96,7 @@ ReplayResult replay_reading_joints(Controller& controller, const Step* steps, in
     r.total_ticks += dt;
     if (dt > r.max_step_ticks) r.max_step_ticks = dt;
     if (s != Status::kOk && r.status == Status::kOk) r.status = s;
+    send(k, v);
     hash.add(v.data(), sizeof(float) * 6);
     ++r.steps;
   }

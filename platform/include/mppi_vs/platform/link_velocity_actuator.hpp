@@ -1,0 +1,68 @@
+// The VelocityActuator port over the joint link (joint_link.hpp): each
+// send() puts the period's camera twist on the line in a command frame with
+// the next number, so the joint controller executes exactly the firmware's
+// float bits and can tell a lost command by a gap in the numbers (what it
+// does then, hold or stop, is its own watchdog's business).
+//
+// The link carries no report of what the robot executed, so applied() is
+// the last command sent, as ports.hpp allows.
+//
+// Byte port: as LinkJointEncoder's (write all n bytes or none, never wait);
+// the two ports may share one, from the same thread.
+#pragma once
+
+#include <cstdint>
+
+#include "mppi_vs/platform/joint_link.hpp"
+
+namespace mppi_vs::platform {
+
+/// What the command side of the link did; all counts since start().
+struct CommandLinkStats {
+  std::uint32_t sent = 0;        ///< command frames queued whole on the byte port
+  std::uint32_t dropped = 0;     ///< command frames the byte port refused (not sent)
+  std::uint32_t non_finite = 0;  ///< commands with a NaN or inf, sent as zero instead
+};
+
+template <class Uart>
+class LinkVelocityActuator {
+ public:
+  explicit LinkVelocityActuator(Uart& uart) : uart_(uart) {}
+
+  /// Starts over: counts, command number 0, last command zero.
+  void start() {
+    stats_ = CommandLinkStats{};
+    seq_ = 0;
+    last_ = Vec6<float>::Zero();
+  }
+
+  /// The VelocityActuator port: sends twist v [m/s, rad/s], camera frame.
+  /// A command with a non-finite component goes out as zero (the safe
+  /// command) and is counted. A refused frame is not sent at all; its number
+  /// is used up, so the joint controller sees the gap.
+  void send(const Vec6<float>& v) {
+    const bool finite = all_finite(v);
+    last_ = finite ? v : Vec6<float>::Zero();
+    if (!finite) ++stats_.non_finite;
+    std::uint8_t f[joint_link::kCommandBytes];
+    joint_link::encode_command(seq_++, last_, f);
+    if (uart_.write(f, joint_link::kCommandBytes))
+      ++stats_.sent;
+    else
+      ++stats_.dropped;
+  }
+  /// The twist executed over the last period: the last command (no feedback).
+  Vec6<float> applied() const { return last_; }
+  /// The last command put on the line (zero for a non-finite one).
+  const Vec6<float>& last() const { return last_; }
+
+  const CommandLinkStats& stats() const { return stats_; }
+
+ private:
+  Uart& uart_;
+  CommandLinkStats stats_;
+  Vec6<float> last_ = Vec6<float>::Zero();
+  std::uint16_t seq_ = 0;
+};
+
+}  // namespace mppi_vs::platform
