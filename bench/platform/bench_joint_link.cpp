@@ -1,6 +1,7 @@
 // The joint link's cost per period on the board's side: decoding one answer
-// (55 bytes, CRC-16 at its end) and one period of the port (poll the answer,
-// send the next request) over a UART that costs nothing.
+// (55 bytes, CRC-16 at its end), one period of the encoder port (poll the
+// answer, send the next request) and sending one command (31 bytes) over a
+// UART that costs nothing.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "mppi_vs/platform/link_joint_encoder.hpp"
+#include "mppi_vs/platform/link_velocity_actuator.hpp"
 
 namespace {
 using namespace mppi_vs;
@@ -62,4 +64,26 @@ void BM_LinkJointEncoderPeriod(benchmark::State& state) {
   if (enc.stats().timeouts != 0) state.SkipWithError("an answer was missed");
 }
 BENCHMARK(BM_LinkJointEncoderPeriod);
+
+// The byte port takes the frame and keeps nothing (a ring push on the board).
+struct SinkUart {
+  std::uint32_t bytes = 0;
+  bool write(const std::uint8_t* p, int n) {
+    bytes += static_cast<std::uint32_t>(n) + p[n - 1];  // read the last byte: the frame was built
+    return true;
+  }
+};
+
+void BM_LinkVelocityActuatorSend(benchmark::State& state) {
+  SinkUart uart;
+  platform::LinkVelocityActuator<SinkUart> act(uart);
+  act.start();
+  const Vec6<float> v = (Vec6<float>() << 0.05f, -0.02f, 0.11f, 0.3f, -0.07f, 0.0f).finished();
+  for (auto _ : state) {
+    act.send(v);
+    benchmark::DoNotOptimize(uart.bytes);
+  }
+  if (act.stats().sent != state.iterations()) state.SkipWithError("a command was not sent");
+}
+BENCHMARK(BM_LinkVelocityActuatorSend);
 }  // namespace
