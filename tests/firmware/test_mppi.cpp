@@ -353,3 +353,20 @@ TEST(WeightExp, MatchesLibmOnNonPositiveArgumentsAndFlushesBelow87) {
   EXPECT_EQ(weight_exp(-std::numeric_limits<float>::infinity()), 0.0f);
   EXPECT_EQ(weight_exp(std::numeric_limits<float>::quiet_NaN()), 0.0f);
 }
+
+// The statistics against a closed form in double: costs {3, 1, inf, 2} at
+// lambda 1 give S_min 1, three valid samples, weights 1, e^-1, e^-2 (and 0).
+TEST(WholeTrajectoryStats, MinimumValidCountAndEffectiveSampleSize) {
+  const float inf = std::numeric_limits<float>::infinity();
+  const float cost[4] = {3.0f, 1.0f, inf, 2.0f};
+  const SolveStats st = whole_trajectory_stats(cost, 1.0f);
+  EXPECT_EQ(st.min_cost, 1.0f);
+  EXPECT_EQ(st.valid_samples, 3);
+  const double w1 = std::exp(-1.0), w2 = std::exp(-2.0);
+  const double ess = (1 + w1 + w2) * (1 + w1 + w2) / (1 + w1 * w1 + w2 * w2);
+  EXPECT_NEAR(static_cast<double>(st.effective_samples), ess, 1e-5);
+  const float none[3] = {inf, inf, inf};
+  const SolveStats empty = whole_trajectory_stats(none, 1.0f);
+  EXPECT_EQ(empty.valid_samples, 0);
+  EXPECT_EQ(empty.effective_samples, 0.0f);
+}

@@ -27,13 +27,6 @@
 
 namespace mppi_vs::mppi {
 
-/// Diagnostics of the last solve().
-struct SolveStats {
-  float min_cost = 0.0f;        ///< smallest S_k
-  float effective_samples = 0;  ///< (sum w)^2 / sum w^2 (whole-trajectory weights)
-  int valid_samples = 0;        ///< samples with a finite cost
-};
-
 template <class Model, int K, int T, int W = 1, int kLanes = 16>
 class MppiCore {
   static_assert(K >= 1 && T >= 1 && W >= 1, "MppiCore: K, T and W must be positive");
@@ -227,30 +220,17 @@ class MppiCore {
       }
   }
 
-  // Minimum costs, the whole-trajectory weights and their statistics, in
-  // sample order (serial, hence deterministic). False if no sample is finite.
+  // The statistics of the sample costs and each step's minimum cost (the
+  // cost-to-go's, or S_min for whole trajectories). False if no sample is
+  // finite.
   bool compute_weights() {
-    float s_min = std::numeric_limits<float>::infinity();
-    stats_ = SolveStats{};
-    for (int k = 0; k < K; ++k) {
-      if (cost_[k] < s_min) s_min = cost_[k];
-      if (cost_[k] < std::numeric_limits<float>::infinity()) ++stats_.valid_samples;
-    }
-    if (!(s_min < std::numeric_limits<float>::infinity())) return false;
+    stats_ = whole_trajectory_stats(cost_, params_.lambda);
+    if (stats_.valid_samples == 0) return false;
     for (int t = 0; t < T; ++t) {
       float m = ctg_min_[0][t];
       for (int w = 1; w < W; ++w) m = ctg_min_[w][t] < m ? ctg_min_[w][t] : m;
-      min_[t] = params_.weighting == Weighting::kCostToGo ? m : s_min;
+      min_[t] = params_.weighting == Weighting::kCostToGo ? m : stats_.min_cost;
     }
-    float sum = 0.0f, sum_sq = 0.0f;
-    const float inv_lambda = 1.0f / params_.lambda;
-    for (int k = 0; k < K; ++k) {
-      const float wk = weight_exp(-(cost_[k] - s_min) * inv_lambda);
-      sum += wk;
-      sum_sq += wk * wk;
-    }
-    stats_.min_cost = s_min;
-    stats_.effective_samples = sum * sum / sum_sq;
     return true;
   }
 

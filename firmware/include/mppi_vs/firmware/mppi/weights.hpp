@@ -36,6 +36,39 @@ inline float weight_exp(float x) {
 /// A cost as it enters the weights: NaN and infinities become +inf (weight 0).
 inline float finite_or_inf(float s) { return dmath::is_finite(s) ? s : std::numeric_limits<float>::infinity(); }
 
+/// Diagnostics of the last solve().
+struct SolveStats {
+  float min_cost = 0.0f;        ///< smallest S_k
+  float effective_samples = 0;  ///< (sum w)^2 / sum w^2 (whole-trajectory weights)
+  int valid_samples = 0;        ///< samples with a finite cost
+};
+
+/// Over the K sample costs S_k (finite, or +inf for an invalid sample, as
+/// finite_or_inf gives them): the smallest, how many are finite, and the
+/// effective sample size of the whole-trajectory weights
+/// w_k = exp(-(S_k - S_min) / lambda). In sample order, so deterministic. If
+/// no cost is finite, valid_samples is 0 and the rest is 0 too.
+template <int K>
+SolveStats whole_trajectory_stats(const float (&cost)[K], float lambda) {
+  SolveStats st;
+  float s_min = std::numeric_limits<float>::infinity();
+  for (int k = 0; k < K; ++k) {
+    if (cost[k] < s_min) s_min = cost[k];
+    if (cost[k] < std::numeric_limits<float>::infinity()) ++st.valid_samples;
+  }
+  if (st.valid_samples == 0) return st;
+  float sum = 0.0f, sum_sq = 0.0f;
+  const float inv_lambda = 1.0f / lambda;
+  for (int k = 0; k < K; ++k) {
+    const float wk = weight_exp(-(cost[k] - s_min) * inv_lambda);
+    sum += wk;
+    sum_sq += wk * wk;
+  }
+  st.min_cost = s_min;
+  st.effective_samples = sum * sum / sum_sq;
+  return st;
+}
+
 /// The cost-to-go S_{t,k} from each step t, in place (suffix sums over t).
 template <int T, int L>
 void cost_to_go(float (&c)[T][L]) {
