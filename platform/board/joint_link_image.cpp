@@ -86,6 +86,10 @@ int main() {
         return g_encoder.read(q) ? &q : nullptr;
       },
       [](int, const Vec6<float>& v) { g_actuator.send(v); });
+  // The last command must leave before the image stops: a board's line takes
+  // 2.7 ms for it; QEMU's takes nothing, so here this returns at once.
+  for (std::uint32_t i = 0; i < kMaxPollsPerPeriod && !g_uart.tx_drained(); ++i) {
+  }
   const platform::JointLinkStats& s = g_encoder.stats();
   const scenario::JointLinkFaults want = expected_faults();
   const platform::CommandLinkStats& cmd = g_actuator.stats();

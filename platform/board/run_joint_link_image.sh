@@ -17,6 +17,9 @@ timeout 120 qemu-system-arm -M mps2-an500 -display none -monitor none -serial st
   -semihosting-config enable=on,target=native -icount shift=0,align=off,sleep=off \
   -kernel "$image" <"$dir/stream.bin" >"$dir/board_output.bin" || rc=$?
 echo "image exit status $rc"
-"$tool" --check "$dir/board_output.bin" || exit 1
+check=$("$tool" --check "$dir/board_output.bin") || { echo "$check"; exit 1; }
+echo "$check"
+# The tool's own verdict, so that a stale tool without --check cannot pass.
+grep -q "hash from the line=.* MATCH$" <<<"$check" || exit 1
 [ "$rc" -eq 0 ] || exit 1
 echo "BOARD_OUTPUT_OK"

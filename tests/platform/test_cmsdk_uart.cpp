@@ -148,12 +148,15 @@ TEST(IrqCmsdkUart, WritesGoOutInOrderThroughABusyTransmitter) {
   EXPECT_EQ(ModelNvic::pending, 1u << 1);
   run_interrupts(m, u);
   EXPECT_EQ(m.state & c::kTxFull, c::kTxFull);  // the first byte is in the transmitter
+  EXPECT_FALSE(u.tx_drained());
   for (int i = 0; i < 20 && (m.state & c::kTxFull); ++i) {
+    EXPECT_FALSE(u.tx_drained()) << i;
     m.receive(static_cast<std::uint8_t>(i));  // RX traffic enters the handler while TX is busy
     run_interrupts(m, u);
     m.complete_tx();
     run_interrupts(m, u);
   }
+  EXPECT_TRUE(u.tx_drained());
   EXPECT_EQ(m.line, std::vector<std::uint8_t>(req, req + 7));
   EXPECT_EQ(m.state & c::kTxOverrun, 0u);  // never written while full
 }

@@ -331,3 +331,26 @@ TEST(LinkJointEncoder, StartBeginsAgain) {
   EXPECT_EQ(enc.stats().bad_crc, 0u);  // the cut frame was forgotten, not resynchronised through
   EXPECT_EQ(enc.stats().stale, 0u);
 }
+
+// The joint controller's side reads the requests (no payload) in the line.
+TEST(JointLink, RequestDecoderFindsTheRequestsAmongOtherBytes) {
+  std::vector<std::uint8_t> bytes = {0x00, 0xA5};
+  for (const std::uint16_t seq : {std::uint16_t{9}, std::uint16_t{65535}}) {
+    std::uint8_t r[jl::kRequestBytes];
+    jl::encode_request(seq, r);
+    bytes.insert(bytes.end(), r, r + jl::kRequestBytes);
+    const auto a = answer(seq, some_joints());
+    bytes.insert(bytes.end(), a.begin(), a.end());
+  }
+  bytes[2 + jl::kRequestBytes + jl::kAnswerBytes + 4] ^= 0x01;  // the second request's sequence
+  jl::RequestDecoder d;
+  std::vector<std::uint16_t> seqs;
+  int bad = 0;
+  for (const std::uint8_t b : bytes) {
+    const auto e = d.feed(b);
+    bad += e == jl::RequestDecoder::Event::kBadCrc;
+    if (e == jl::RequestDecoder::Event::kFrame) seqs.push_back(d.sequence());
+  }
+  EXPECT_EQ(seqs, std::vector<std::uint16_t>{9});
+  EXPECT_EQ(bad, 1);
+}

@@ -206,11 +206,11 @@ TEST(BoardOutput, TheScenarioCommandsLeaveOnTheLineBitForBit) {
       [&](int) -> const Vec6<double>* { return enc.read(q) ? &q : nullptr; },
       [&](int, const Vec6<float>& v) { act.send(v); });
   EXPECT_EQ(r.hash, kTask113HashJointTerm);
-  EXPECT_EQ(act.stats().sent, 50u);
+  EXPECT_EQ(act.stats().sent, static_cast<std::uint32_t>(kTask113Steps));
   const auto out = scenario::check_board_output(uart.tx.data(), uart.tx.size(), kTask113Steps);
   ASSERT_TRUE(out.ok) << out.error << " at " << out.error_at;
-  EXPECT_EQ(out.requests, 51);
-  EXPECT_EQ(out.commands, 50);
+  EXPECT_EQ(out.requests, kTask113Steps + 1);
+  EXPECT_EQ(out.commands, kTask113Steps);
   EXPECT_EQ(out.command_hash, kTask113HashJointTerm);
 }
 

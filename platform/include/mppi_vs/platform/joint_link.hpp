@@ -5,6 +5,9 @@
 // request is recognised as stale instead of being used as current. After
 // computing the period's command the board sends it in a command frame with
 // its own number, so the joint controller can tell a lost command by a gap.
+// Numbers are u16 and wrap (after 21.8 min at 50 Hz): compare them modulo
+// 2^16. Both start at 0 when the board (re)starts the link; in the board's
+// order, command k follows request k + 1 and uses the joints of answer k.
 //
 // Frames, little-endian, CRC-16/CCITT-FALSE (poly 0x1021, init 0xFFFF, no
 // reflection) over the bytes from the type to the last payload byte:
@@ -108,6 +111,8 @@ inline void encode_command(std::uint16_t seq, const Vec6<float>& v, std::uint8_t
 /// in line noise does not cost the frame behind it.
 template <std::uint8_t kType, int kBytes>
 class FrameDecoder {
+  static_assert(kBytes >= kFrameOverheadBytes, "FrameDecoder: a frame holds sync, type, sequence and CRC");
+
  public:
   static constexpr int kPayloadBytes = kBytes - kFrameOverheadBytes;
   enum class Event : std::uint8_t { kNone, kFrame, kBadCrc };
@@ -128,7 +133,7 @@ class FrameDecoder {
       return Event::kBadCrc;
     }
     seq_ = detail::get_u16(buf_ + 3);
-    std::memcpy(payload_, buf_ + kHeaderBytes, kPayloadBytes);
+    std::memcpy(payload_, buf_ + kHeaderBytes, static_cast<std::size_t>(kPayloadBytes));
     n_ = 0;
     return Event::kFrame;
   }
@@ -156,7 +161,7 @@ class FrameDecoder {
   }
 
   std::uint8_t buf_[kBytes] = {};
-  std::uint8_t payload_[kPayloadBytes] = {};
+  std::uint8_t payload_[kPayloadBytes > 0 ? kPayloadBytes : 1] = {};  // a request has none
   int n_ = 0;
   std::uint16_t seq_ = 0;
   std::uint32_t dropped_ = 0;

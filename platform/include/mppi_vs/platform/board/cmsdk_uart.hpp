@@ -127,6 +127,10 @@ class IrqCmsdkUart {
     Irq::pend(tx_irq_);
     return true;
   }
+  /// True once every queued byte has gone to the UART and its holding
+  /// register is free again; the last byte may still be shifting out (87 us
+  /// at 115200 baud). Before a stop, so that the last frame is not cut off.
+  bool tx_drained() const { return tx_.space() == tx_.capacity() && !uart_.tx_full(); }
   /// Bytes lost since start: the RX ring was full, or the UART overran
   /// before service() came (then at least one byte each time).
   std::uint32_t rx_lost() const { return rx_.overflows() + overruns_.load(std::memory_order_relaxed); }

@@ -91,6 +91,7 @@ inline BoardOutputCheck check_board_output(const std::uint8_t* p, std::size_t si
     c.error = why;
     return c;
   };
+  if (n < 0) return fail("negative period count");
   Fnv1a hash;
   std::size_t at = 0;
   for (int e = 0; e <= 2 * n; ++e) {
