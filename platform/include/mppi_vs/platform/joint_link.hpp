@@ -54,27 +54,31 @@ inline void put_u16(std::uint8_t* p, std::uint16_t v) {
   p[1] = static_cast<std::uint8_t>(v >> 8);
 }
 inline std::uint16_t get_u16(const std::uint8_t* p) { return static_cast<std::uint16_t>(p[0] | (p[1] << 8)); }
-inline void put_f64(std::uint8_t* p, double v) {
-  std::uint64_t bits = 0;
+// The unsigned integer with a float type's size, to move its bits.
+template <class T>
+struct BitsOf;
+template <>
+struct BitsOf<float> {
+  using type = std::uint32_t;
+};
+template <>
+struct BitsOf<double> {
+  using type = std::uint64_t;
+};
+/// v's IEEE-754 bits at p, little-endian.
+template <class T>
+inline void put_le(std::uint8_t* p, T v) {
+  typename BitsOf<T>::type bits = 0;
   std::memcpy(&bits, &v, sizeof bits);
-  for (int i = 0; i < 8; ++i) p[i] = static_cast<std::uint8_t>(bits >> (8 * i));
+  for (unsigned i = 0; i < sizeof bits; ++i) p[i] = static_cast<std::uint8_t>(bits >> (8 * i));
 }
-inline void put_f32(std::uint8_t* p, float v) {
-  std::uint32_t bits = 0;
-  std::memcpy(&bits, &v, sizeof bits);
-  for (int i = 0; i < 4; ++i) p[i] = static_cast<std::uint8_t>(bits >> (8 * i));
-}
-inline float get_f32(const std::uint8_t* p) {
-  std::uint32_t bits = 0;
-  for (int i = 0; i < 4; ++i) bits |= static_cast<std::uint32_t>(p[i]) << (8 * i);
-  float v = 0.0f;
-  std::memcpy(&v, &bits, sizeof v);
-  return v;
-}
-inline double get_f64(const std::uint8_t* p) {
-  std::uint64_t bits = 0;
-  for (int i = 0; i < 8; ++i) bits |= static_cast<std::uint64_t>(p[i]) << (8 * i);
-  double v = 0.0;
+/// The T whose IEEE-754 bits are at p, little-endian.
+template <class T>
+inline T get_le(const std::uint8_t* p) {
+  using Bits = typename BitsOf<T>::type;
+  Bits bits = 0;
+  for (unsigned i = 0; i < sizeof bits; ++i) bits |= static_cast<Bits>(static_cast<Bits>(p[i]) << (8 * i));
+  T v = 0;
   std::memcpy(&v, &bits, sizeof v);
   return v;
 }
@@ -95,13 +99,13 @@ inline void encode_request(std::uint16_t seq, std::uint8_t (&out)[kRequestBytes]
 
 /// The joint controller's answer to request seq: joints q [m, rad].
 inline void encode_answer(std::uint16_t seq, const Vec6<double>& q, std::uint8_t (&out)[kAnswerBytes]) {
-  for (int i = 0; i < 6; ++i) detail::put_f64(out + 5 + 8 * i, q(i));
+  for (int i = 0; i < 6; ++i) detail::put_le(out + 5 + 8 * i, q(i));
   detail::seal(out, kAnswerBytes, kTypeAnswer, seq);
 }
 
 /// The board's command number seq: camera twist v [m/s, rad/s].
 inline void encode_command(std::uint16_t seq, const Vec6<float>& v, std::uint8_t (&out)[kCommandBytes]) {
-  for (int i = 0; i < 6; ++i) detail::put_f32(out + 5 + 4 * i, v(i));
+  for (int i = 0; i < 6; ++i) detail::put_le(out + 5 + 4 * i, v(i));
   detail::seal(out, kCommandBytes, kTypeCommand, seq);
 }
 
@@ -172,7 +176,7 @@ class AnswerDecoder : public FrameDecoder<kTypeAnswer, kAnswerBytes> {
  public:
   Vec6<double> joints() const {
     Vec6<double> q;
-    for (int i = 0; i < 6; ++i) q(i) = detail::get_f64(payload() + 8 * i);
+    for (int i = 0; i < 6; ++i) q(i) = detail::get_le<double>(payload() + 8 * i);
     return q;
   }
 };
@@ -183,7 +187,7 @@ class CommandDecoder : public FrameDecoder<kTypeCommand, kCommandBytes> {
  public:
   Vec6<float> twist() const {
     Vec6<float> v;
-    for (int i = 0; i < 6; ++i) v(i) = detail::get_f32(payload() + 4 * i);
+    for (int i = 0; i < 6; ++i) v(i) = detail::get_le<float>(payload() + 4 * i);
     return v;
   }
 };

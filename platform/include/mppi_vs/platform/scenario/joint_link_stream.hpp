@@ -107,7 +107,7 @@ inline BoardOutputCheck check_board_output(const std::uint8_t* p, std::size_t si
     if (jl::detail::get_u16(f + 3) != seq) return fail("out of sequence");
     if (command) {
       float v[6];
-      for (int i = 0; i < 6; ++i) v[i] = jl::detail::get_f32(f + jl::kHeaderBytes + 4 * i);
+      for (int i = 0; i < 6; ++i) v[i] = jl::detail::get_le<float>(f + jl::kHeaderBytes + 4 * i);
       hash.add(v, sizeof v);
       ++c.commands;
     } else {
