@@ -140,7 +140,7 @@ void BM_ReferenceMppiIbvs(benchmark::State& state) {
   auto fq = test::reference_ibvs(make_target(paper_desired_pose_1<double>(), paper_object_points<double>(), cam), cam,
                                  InteractionCase::kCurrent);
   const int K = static_cast<int>(state.range(0)), T = static_cast<int>(state.range(1));
-  test::ReferenceMppi ref(K, T, mppi::MppiParams{}, std::move(fq.first), std::move(fq.second));
+  test::ReferenceMppi ref(K, T, mppi::paper_params(), std::move(fq.first), std::move(fq.second));
   const Eigen::VectorXd x0 = test::reference_ibvs_state(task113_frame());
   for (auto _ : state) benchmark::DoNotOptimize(ref.solve(x0));  // NOLINT(clang-analyzer-deadcode.DeadStores)
   state.SetItemsProcessed(state.iterations() * K * T);

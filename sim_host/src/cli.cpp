@@ -175,17 +175,55 @@ void add_mppi_handlers(std::map<std::string, Handler>& h) {
     return choose<mppi::Smoothing>(a, {{"none", mppi::Smoothing::kNone}, {"savgol", mppi::Smoothing::kSavitzkyGolay9}},
                                    o.spec.mppi.smoothing, "--smoothing expects none or savgol");
   };
-  h["--keep-nominal"] = [](Args&, CliOptions& o) {
-    o.spec.mppi.keep_nominal_sample = true;
+  h["--profile"] = [](Args& a, CliOptions&) {
+    a.take();  // applied before every other flag (apply_profile_flag)
     return std::string();
   };
-  h["--joint-limit-term"] = [](Args&, CliOptions& o) {
-    o.spec.mppi.joint_limit_term = true;
-    return std::string();
+  // Each switch of the profiles, on and off.
+  const std::pair<const char*, bool MppiSpec::*> switches[] = {{"keep-nominal", &MppiSpec::keep_nominal_sample},
+                                                               {"joint-limit-term", &MppiSpec::joint_limit_term},
+                                                               {"antithetic", &MppiSpec::antithetic}};
+  for (const auto& [name, member] : switches) {
+    h[std::string("--") + name] = [member = member](Args&, CliOptions& o) {
+      o.spec.mppi.*member = true;
+      return std::string();
+    };
+    h[std::string("--no-") + name] = [member = member](Args&, CliOptions& o) {
+      o.spec.mppi.*member = false;
+      return std::string();
+    };
+  }
+  h["--ess-target"] = [](Args& a, CliOptions& o) -> std::string {
+    double v;
+    if (!to_double(a.take(), v) || !(v >= 0.0 && v <= 1.0)) return "--ess-target expects a share in [0, 1] (0: off)";
+    o.spec.mppi.ess_fraction = v;
+    return "";
   };
-  h["--antithetic"] = [](Args&, CliOptions& o) {
-    o.spec.mppi.antithetic = true;
-    return std::string();
+  h["--lambda-range"] = [](Args& a, CliOptions& o) -> std::string {
+    double r[2];
+    if (!a.numbers(2, r) || !(r[0] > 0.0) || !(r[1] >= r[0]) || r[1] > 1e30)
+      return "--lambda-range expects 0 < LO <= HI";
+    o.spec.mppi.lambda_min = r[0];
+    o.spec.mppi.lambda_max = r[1];
+    return "";
+  };
+  h["--ancillary"] = [](Args& a, CliOptions& o) -> std::string {
+    double v;
+    if (!to_double(a.take(), v) || !(v >= 0.0 && v < 1.0)) return "--ancillary expects a share in [0, 1)";
+    o.spec.mppi.ancillary_fraction = v;
+    return "";
+  };
+  h["--brake"] = [](Args& a, CliOptions& o) -> std::string {
+    double v;
+    if (!to_double(a.take(), v) || !(v >= 0.0 && v < 1.0)) return "--brake expects a share in [0, 1)";
+    o.spec.mppi.brake_fraction = v;
+    return "";
+  };
+  h["--ancillary-gain"] = [](Args& a, CliOptions& o) -> std::string {
+    double v;
+    if (!a.positive(v) || v > 100.0) return "--ancillary-gain expects a gain in (0, 100] [1/s]";
+    o.spec.mppi.ancillary_gain = v;
+    return "";
   };
   h["--threads"] = [](Args& a, CliOptions& o) -> std::string {
     long n = 0;
@@ -267,7 +305,22 @@ bool compiled(int K, int T) {
 
 namespace {
 
+// --profile first, wherever it stands (the last one wins), so that every
+// other flag overrides it.
+std::string apply_profile_flag(int argc, char** argv, CliOptions& opt) {
+  const char* name = nullptr;
+  for (int i = 1; i < argc; ++i)
+    if (std::string(argv[i]) == "--profile") name = i + 1 < argc ? argv[i + 1] : "";
+  if (!name) return "";
+  const auto p = parse_profile(name);
+  if (!p) return "--profile expects default or paper";
+  apply_profile(*p, opt.spec.mppi);
+  return "";
+}
+
 CliParse parse_flags(int argc, char** argv, CliOptions& opt, std::string& err) {
+  err = apply_profile_flag(argc, argv, opt);
+  if (!err.empty()) return CliParse::kError;
   auto handlers = task_handlers();
   add_fault_handlers(handlers);
   add_mppi_handlers(handlers);

@@ -23,8 +23,9 @@ Task:
                       propagated depth, 1 current features and desired depth,
                       2 desired features and depth, 3 mean of 0 and 2 (default 0)
   --lambda L          > 0: gain of a classical law [1/s] (default 0.5), or the
-                      MPPI inverse temperature (default 100 IBVS, 1e-2 3DVS,
-                      1e-3 PBVS)
+                      MPPI temperature (default 100 IBVS, 1e-2 3DVS, 1e-3
+                      PBVS): of the weights under --profile paper, of the
+                      control cost R = lambda/2 inv(Sigma) always
   --noise             uniform noise +-1 px on the pixels, +-0.5 cm on 3D points
   --calib DF DRU DRV DU0 DV0
                       relative errors of the controller's camera model: focal
@@ -44,7 +45,15 @@ Faults of the feature path (none by default):
   A frame that does not come, comes too late (older than 100 ms) or has a
   lost point makes the controller command zero velocity that period.
 
-MPPI (defaults: the paper's Table I):
+MPPI (defaults: --profile default):
+  --profile default|paper
+                      default: the project's recommendation, Table I plus
+                      --antithetic --keep-nominal --joint-limit-term
+                      --ess-target 0.1 --ancillary 0.25, each beyond the
+                      paper; paper: Table I as printed (none of those), which
+                      reproduces the paper's Table II. Applied before every
+                      other flag, wherever it stands; the flags below
+                      override it
   --samples K --horizon T
                       samples and horizon steps, one of the compiled
                       configurations (default 2000 175; see the error message
@@ -70,12 +79,25 @@ MPPI (defaults: the paper's Table I):
                       9-point quadratic Savitzky-Golay filter (default, as the
                       GPU MPPI the paper builds on does; the paper does not
                       say), or not
-  --keep-nominal      keep one noise-free sample
-  --antithetic        draw the samples in antithetic pairs (du, -du)
-  --joint-limit-term  MPPI-IBVS: add 1e7 per step to a sample whose predicted
+  --keep-nominal, --no-keep-nominal
+                      keep a noise-free sample in each proposal group
+  --antithetic, --no-antithetic
+                      draw the samples in antithetic pairs (du, -du)
+  --joint-limit-term, --no-joint-limit-term
+                      MPPI-IBVS: add 1e7 per step to a sample whose predicted
                       joints leave the Afma6 limits less 0.02 m / rad (joints
                       predicted by the twist-to-joint-rate map at the measured
-                      joints; off by default, not in the paper's tests)
+                      joints; the paper proposes it, its tests do not use it)
+  --ess-target G      adaptive temperature: each step, the weights' lambda at
+                      which the effective sample size is G x the valid samples
+                      (0: off, the fixed --lambda; default 0.1)
+  --lambda-range LO HI
+                      the range it is searched in (default 1e-6 1e9)
+  --ancillary F       share of the samples drawn around the scheme's classical
+                      law (C-IBVS, C-3DVS, C-PBVS) rolled out over the horizon,
+                      in whole blocks of 16 (0: off; default 0.25)
+  --ancillary-gain G  that law's gain lambda_s [1/s] (default 0.5)
+  --brake F           share drawn around the zero sequence (default 0)
   --threads N         worker threads for the samples, 1..4 (default 1); the
                       result is bit-identical for any N
 

@@ -36,6 +36,11 @@ mppi::MppiParams mppi_params(const TaskSpec& spec) {
   p.keep_nominal_sample = m.keep_nominal_sample;
   p.smoothing = m.smoothing;
   p.antithetic = m.antithetic;
+  p.ess_fraction = static_cast<float>(m.ess_fraction);
+  p.lambda_min = static_cast<float>(m.lambda_min);
+  p.lambda_max = static_cast<float>(m.lambda_max);
+  p.ancillary_fraction = static_cast<float>(m.ancillary_fraction);
+  p.brake_fraction = static_cast<float>(m.brake_fraction);
   p.seed = m.seed;
   return p;
 }
@@ -92,11 +97,13 @@ std::unique_ptr<HostController> make_mppi_controller(const TaskSpec& spec, const
       m.z_max = static_cast<float>(spec.mppi.z_max);
       m.joint_limits = spec.mppi.joint_limit_term;
       m.set_joint_bounds(spec.robot.limits, spec.mppi.joint_margin);
+      m.ancillary.gain = static_cast<float>(spec.mppi.ancillary_gain);
       m.set_target(target);
       return build_for_size(spec, m, cam_hat, error);
     }
     case Scheme::kMppi3dvs: {
       mppi::Dvs3dModel m;
+      m.ancillary.gain = static_cast<float>(spec.mppi.ancillary_gain);
       m.set_target(target);
       return build_for_size(spec, m, cam_hat, error);
     }
@@ -105,16 +112,19 @@ std::unique_ptr<HostController> make_mppi_controller(const TaskSpec& spec, const
   switch (spec.mppi.visibility) {
     case mppi::PbvsVisibility::kEq17: {
       mppi::PbvsModel<mppi::PbvsVisibility::kEq17> m;
+      m.ancillary.gain = static_cast<float>(spec.mppi.ancillary_gain);
       m.set_target(target, cam_hat);
       return build_for_size(spec, m, cam_hat, error);
     }
     case mppi::PbvsVisibility::kEq18: {
       mppi::PbvsModel<mppi::PbvsVisibility::kEq18> m;
+      m.ancillary.gain = static_cast<float>(spec.mppi.ancillary_gain);
       m.set_target(target, cam_hat);
       return build_for_size(spec, m, cam_hat, error);
     }
     default: {
       mppi::PbvsModel<mppi::PbvsVisibility::kNone> m;
+      m.ancillary.gain = static_cast<float>(spec.mppi.ancillary_gain);
       m.set_target(target, cam_hat);
       return build_for_size(spec, m, cam_hat, error);
     }

@@ -38,6 +38,26 @@ bool is_image_based(Scheme s) { return s == Scheme::kClassicalIbvs || s == Schem
 
 double convergence_threshold(Scheme s) { return is_image_based(s) ? 0.6 : 0.003; }
 
+std::optional<Profile> parse_profile(const std::string& name) {
+  if (name == "default") return Profile::kDefault;
+  if (name == "paper") return Profile::kPaper;
+  return std::nullopt;
+}
+
+void apply_profile(Profile profile, MppiSpec& m) {
+  const MppiSpec d;
+  const bool paper = profile == Profile::kPaper;
+  m.keep_nominal_sample = !paper && d.keep_nominal_sample;
+  m.antithetic = !paper && d.antithetic;
+  m.joint_limit_term = !paper && d.joint_limit_term;
+  m.ess_fraction = paper ? 0.0 : d.ess_fraction;
+  m.lambda_min = d.lambda_min;
+  m.lambda_max = d.lambda_max;
+  m.ancillary_fraction = paper ? 0.0 : d.ancillary_fraction;
+  m.brake_fraction = paper ? 0.0 : d.brake_fraction;
+  m.ancillary_gain = d.ancillary_gain;
+}
+
 double effective_lambda(const TaskSpec& spec) {
   if (spec.lambda) return *spec.lambda;
   switch (spec.scheme) {

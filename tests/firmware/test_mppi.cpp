@@ -87,7 +87,7 @@ TEST(MppiReference, Dvs3dAndPbvsAgreeWithReference) {
   const Pose<double> cdMc = kGoal.inverse() * kStart;
   Eigen::VectorXd s0(6);
   s0 << cdMc.t, thetau_from_rotation(cdMc.R);
-  MppiParams p;
+  MppiParams p = paper_params();
   p.lambda = 1e-2f;
   Dvs3dModel m3;
   m3.set_target(test::target_at(kGoal));
@@ -139,11 +139,11 @@ double max_relative_gap(const MppiParams& p, InteractionCase c) {
 }
 
 TEST(MppiReference, IbvsAgreesWithReferenceAtPaperTemperature) {
-  for (int c = 0; c < 4; ++c) EXPECT_LT(max_relative_gap(MppiParams{}, static_cast<InteractionCase>(c)), 2e-3) << c;
+  for (int c = 0; c < 4; ++c) EXPECT_LT(max_relative_gap(paper_params(), static_cast<InteractionCase>(c)), 2e-3) << c;
 }
 
 TEST(MppiReference, IbvsAgreesWithReferenceWithSoftWeights) {
-  MppiParams p;
+  MppiParams p = paper_params();
   p.lambda = 1e6f;  // many samples share the weight: checks the averaging itself
   EXPECT_LT(max_relative_gap(p, InteractionCase::kCurrent), 2e-4);
   p.weighting = Weighting::kCostToGo;
@@ -158,8 +158,8 @@ TEST(MppiReference, IbvsAgreesWithReferenceWithSoftWeights) {
 }
 
 TEST(MppiReference, AntitheticPairsAgreeWithReference) {
-  MppiParams p;
-  p.antithetic = !MppiParams{}.antithetic;  // whichever the default is not
+  MppiParams p = paper_params();
+  p.antithetic = !paper_params().antithetic;  // whichever the default is not
   EXPECT_LT(max_relative_gap(p, InteractionCase::kCurrent), 2e-3);
   // Softer weights, though not so soft that the pairs cancel to nothing
   // (the gap is relative to the update); bounds and the nominal pair.
@@ -173,7 +173,7 @@ TEST(MppiReference, SmoothingIsTheQuadraticLeastSquaresFit) {
   // The reference fits each 9-point window by least squares; the core uses
   // the Savitzky-Golay coefficients. Three steps, so the applied history
   // enters the fit; soft weights so the sequence is not flat.
-  MppiParams p;
+  MppiParams p = paper_params();
   p.lambda = 1e6f;
   ASSERT_EQ(p.smoothing, Smoothing::kSavitzkyGolay9);
   EXPECT_LT(max_relative_gap(p, InteractionCase::kCurrent), 2e-4);
@@ -184,7 +184,7 @@ namespace {
 // so a run of many steps exercises the warm start and the step counter.
 template <class Executor>
 std::vector<Vec6<float>> closed_loop(int steps, Executor& ex, std::uint64_t seed = 7) {
-  MppiParams p;
+  MppiParams p = paper_params();
   p.seed = seed;
   MppiController<IbvsModel, kK, kT, 4> c;
   EXPECT_EQ(c.configure(p, ibvs_model(InteractionCase::kCurrent), CameraIntrinsics<float>::paper()), Status::kOk);
@@ -230,7 +230,7 @@ TEST(MppiDeterminism, OneTwoAndFourThreadsGiveTheSameBits) {
 }
 
 TEST(MppiCore, ControlBoundsHoldOnEveryComponent) {
-  MppiParams p;
+  MppiParams p = paper_params();
   p.set_bounds(0.5f, 0.3f);
   p.sigma2 = Vec6<float>::Constant(4.0f);  // wild exploration, pushing every bound
   MppiCore<IbvsModel, kK, kT> core;
@@ -253,7 +253,7 @@ TEST(MppiCore, ControlBoundsHoldOnEveryComponent) {
 
 TEST(MppiCore, InvalidParametersAreRejectedEachWithItsStatus) {
   auto status = [](void (*spoil)(MppiParams&)) {
-    MppiParams p;
+    MppiParams p = paper_params();
     spoil(p);
     MppiCore<IbvsModel, kK, kT> core;
     return core.configure(p, ibvs_model(InteractionCase::kCurrent));
@@ -279,7 +279,7 @@ TEST(MppiCore, BadStateOrUnconfiguredGivesZero) {
   Vec6<float> u = Vec6<float>::Constant(1.0f);
   EXPECT_EQ(core.solve(x0, u), Status::kInvalidParameter);
   EXPECT_EQ(u.norm(), 0.0f);
-  ASSERT_EQ(core.configure(MppiParams{}, ibvs_model(InteractionCase::kCurrent)), Status::kOk);
+  ASSERT_EQ(core.configure(paper_params(), ibvs_model(InteractionCase::kCurrent)), Status::kOk);
   const Eigen::VectorXd x = test::reference_ibvs_state(test::frame_at(kStart));
   for (int i = 0; i < 12; ++i) x0[i] = static_cast<float>(x(i));
   x0[3] = std::numeric_limits<float>::quiet_NaN();
@@ -297,7 +297,7 @@ TEST(MppiCore, BadStateOrUnconfiguredGivesZero) {
 
 TEST(MppiCore, TooManyWorkersIsAStatus) {
   MppiCore<IbvsModel, kK, kT, 2> core;
-  ASSERT_EQ(core.configure(MppiParams{}, ibvs_model(InteractionCase::kCurrent)), Status::kOk);
+  ASSERT_EQ(core.configure(paper_params(), ibvs_model(InteractionCase::kCurrent)), Status::kOk);
   platform::ThreadPool pool(3);
   float x0[IbvsModel::kStateDim] = {};
   const Eigen::VectorXd x = test::reference_ibvs_state(test::frame_at(kStart));

@@ -24,6 +24,7 @@ TaskSpec paper_mppi(Scheme s, const Pose<double>& oMc_init, double duration) {
   t.oMc_desired = paper_desired_pose_1<double>();
   t.duration_s = duration;
   t.mppi.threads = 2;
+  apply_profile(Profile::kPaper, t.mppi);
   t.early_stop = true;
   t.early_stop_hold_s = 3.0;
   return t;

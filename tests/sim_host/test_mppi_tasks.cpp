@@ -24,6 +24,7 @@ TaskSpec mppi_task(Scheme s, const double (&p)[6], int K, int T, double duration
   t.mppi.samples = K;
   t.mppi.horizon = T;
   t.mppi.threads = 2;
+  apply_profile(Profile::kPaper, t.mppi);
   return t;
 }
 

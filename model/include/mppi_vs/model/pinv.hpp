@@ -3,6 +3,8 @@
 // every target.
 #pragma once
 
+#include <limits>
+
 #include "mppi_vs/model/math.hpp"
 #include "mppi_vs/model/types.hpp"
 
@@ -66,6 +68,63 @@ inline PinvInfo pseudo_inverse(const Mat<T, R, C>& A, Mat<T, C, R>& A_pinv, T re
     A_pinv += (V.col(j) / sigma2(j)) * U.col(j).transpose();
   }
   return info;
+}
+
+}  // namespace mppi_vs
+
+namespace mppi_vs {
+
+/// Least squares x = argmin |A x - b| for an R x C matrix A (R >= C) given
+/// as rows, by the normal equations A^T A x = A^T b and a Cholesky
+/// factorization, with explicit loops in a fixed order (+ - * / sqrt only:
+/// the same bits on every target). Squares the condition number: for the
+/// well-conditioned 8 x 6 and 12 x 6 interaction matrices of four points.
+/// False, and x zero, if A^T A is not positive definite to working precision
+/// (a pivot <= eps * its diagonal) or an entry is not finite.
+template <class T, int R, int C>
+inline bool least_squares_normal(const T (&A)[R][C], const T (&b)[R], T (&x)[C]) {
+  static_assert(R >= C, "least_squares_normal: rows must be >= columns");
+  T N[C][C], y[C];
+  for (int i = 0; i < C; ++i) {
+    y[i] = T(0);
+    for (int r = 0; r < R; ++r) y[i] += A[r][i] * b[r];
+    for (int j = 0; j <= i; ++j) {
+      T s = T(0);
+      for (int r = 0; r < R; ++r) s += A[r][i] * A[r][j];
+      N[i][j] = s;
+    }
+  }
+  for (int i = 0; i < C; ++i) x[i] = T(0);
+  // N = G G^T, G lower triangular, stored in place.
+  for (int j = 0; j < C; ++j) {
+    T d = N[j][j];
+    for (int k = 0; k < j; ++k) d -= N[j][k] * N[j][k];
+    if (!(d > std::numeric_limits<T>::epsilon() * N[j][j]) || !dmath::is_finite(d)) return false;
+    const T g = dmath::sqrt(d);
+    N[j][j] = g;
+    for (int i = j + 1; i < C; ++i) {
+      T s = N[i][j];
+      for (int k = 0; k < j; ++k) s -= N[i][k] * N[j][k];
+      N[i][j] = s / g;
+    }
+  }
+  T z[C];
+  for (int i = 0; i < C; ++i) {  // G z = y
+    T s = y[i];
+    for (int k = 0; k < i; ++k) s -= N[i][k] * z[k];
+    z[i] = s / N[i][i];
+  }
+  for (int i = C - 1; i >= 0; --i) {  // G^T x = z
+    T s = z[i];
+    for (int k = i + 1; k < C; ++k) s -= N[k][i] * x[k];
+    x[i] = s / N[i][i];
+  }
+  for (int i = 0; i < C; ++i)
+    if (!dmath::is_finite(x[i])) {
+      for (int k = 0; k < C; ++k) x[k] = T(0);
+      return false;
+    }
+  return true;
 }
 
 }  // namespace mppi_vs

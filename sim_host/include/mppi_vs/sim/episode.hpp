@@ -25,7 +25,10 @@ const char* scheme_name(Scheme s);
 bool is_mppi(Scheme s);
 bool is_image_based(Scheme s);
 
-/// MPPI settings of a task; unset values take the paper's Table I defaults.
+/// MPPI settings of a task. The defaults are the project's recommendation
+/// (Profile::kDefault): Table I plus antithetic pairs, the noise-free
+/// samples, the joint-limit term, the adaptive temperature and the ancillary
+/// proposal, each beyond the paper; Profile::kPaper is Table I as printed.
 struct MppiSpec {
   int samples = 2000;  ///< K, one of the compiled configurations
   int horizon = 175;   ///< T
@@ -38,16 +41,33 @@ struct MppiSpec {
   double z_max = std::numeric_limits<double>::infinity();  ///< IBVS 3D constraint on depths [m]
   mppi::PbvsVisibility visibility = mppi::PbvsVisibility::kNone;
   mppi::Weighting weighting = mppi::Weighting::kWholeTrajectory;
-  bool keep_nominal_sample = false;
-  bool antithetic = false;
+  bool keep_nominal_sample = true;
+  bool antithetic = true;
   /// MPPI-IBVS only: the joint-limit term (ibvs_model.hpp), with this margin
   /// inside the robot's limits [m for q0..q2, rad for q3..q5].
-  bool joint_limit_term = false;
+  bool joint_limit_term = true;
   double joint_margin = 0.02;
   mppi::Smoothing smoothing = mppi::Smoothing::kSavitzkyGolay9;  ///< default: smoothed (smoothing.hpp)
+  /// Adaptive temperature (mppi/temperature.hpp): target ESS share, 0 = off.
+  double ess_fraction = 0.1;
+  double lambda_min = 1e-6, lambda_max = 1e9;
+  /// Proposal groups (mppi/proposals.hpp): shares of K around the classical
+  /// law's sequence and around zero; the classical law's gain [1/s].
+  double ancillary_fraction = 0.25, brake_fraction = 0.0;
+  double ancillary_gain = 0.5;
   std::uint64_t seed = 1;
   int threads = 1;
 };
+
+/// The named MPPI configurations: kDefault, MppiSpec's defaults; kPaper,
+/// Table I as printed (one proposal around the plan, i.i.d. noise, a fixed
+/// temperature, no joint term), which reproduces the paper's Table II.
+enum class Profile { kDefault, kPaper };
+/// Parses "default" or "paper".
+std::optional<Profile> parse_profile(const std::string& name);
+/// Sets every MPPI option the profile names (the mechanisms beyond the
+/// paper); sizes, bounds, Sigma_u, seeds and threads are left as they are.
+void apply_profile(Profile profile, MppiSpec& m);
 
 /// Relative errors of the controller's camera model (Tests 15-17).
 struct CalibrationError {

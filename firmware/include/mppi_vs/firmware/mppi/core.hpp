@@ -23,6 +23,8 @@
 #include "mppi_vs/firmware/mppi/gaussian.hpp"
 #include "mppi_vs/firmware/mppi/model_traits.hpp"
 #include "mppi_vs/firmware/mppi/params.hpp"
+#include "mppi_vs/firmware/mppi/proposals.hpp"
+#include "mppi_vs/firmware/mppi/temperature.hpp"
 #include "mppi_vs/firmware/mppi/weights.hpp"
 
 namespace mppi_vs::mppi {
@@ -43,8 +45,12 @@ class MppiCore {
 
   Status configure(const MppiParams& params, const Model& model) {
     const Status valid = validate(params);
-    configured_ = valid == Status::kOk;
-    if (!configured_) return valid;
+    configured_ = false;
+    if (valid != Status::kOk) return valid;
+    if (!make_group_layout(K, kLanes, params.ancillary_fraction, params.brake_fraction, ModelHasAncillary<Model>::value,
+                           layout_))
+      return Status::kInvalidParameter;
+    configured_ = true;
     params_ = params;
     model_ = model;
     for (int j = 0; j < 6; ++j) {
@@ -77,6 +83,7 @@ class MppiCore {
     for (int i = 0; i < kStateDim; ++i)
       if (!dmath::is_finite(x0[i])) return Status::kNonFiniteInput;
     clear_accumulators();
+    if (layout_.alpha[kAncillaryGroup] > 0.0f) make_ancillary(x0);
     if (!run_until_deadline(executor, kBlocks, deadline, skipped_, [&](int b, int w) { rollout_block(x0, b, w); }))
       return overrun(u0);
     if (!compute_weights()) {
@@ -131,8 +138,8 @@ class MppiCore {
       for (int t = 0; t < T; ++t) ctg_min_[w][t] = std::numeric_limits<float>::infinity();
   }
 
-  // The perturbations of block b at time t; lane 0 of block 0 stays at
-  // du = 0 if the nominal sample is kept, and with antithetic pairs every
+  // The perturbations of block b at time t; lane 0 of each group's first
+  // block stays at du = 0 if the nominal sample is kept, and with antithetic pairs every
   // odd lane mirrors the lane before it (its own stream is drawn, unused).
   // Called in the same order by both passes, so both see the same noise.
   void draw_noise(GaussianLanes<kLanes>& g, int b, float (&du)[6][kLanes]) const {
@@ -142,35 +149,66 @@ class MppiCore {
     g.next_pair(z[4], z[5]);
     for (int j = 0; j < 6; ++j)
       for (int l = 0; l < kLanes; ++l) du[j][l] = sigma_[j] * z[j][l];
-    if (b == 0 && params_.keep_nominal_sample)
+    if (params_.keep_nominal_sample && b == layout_.first_block(layout_.group_of_block(b)))
       for (int j = 0; j < 6; ++j) du[j][0] = 0.0f;
     if (params_.antithetic)  // kLanes is even: pairs never straddle blocks
       for (int j = 0; j < 6; ++j)
         for (int l = 1; l < kLanes; l += 2) du[j][l] = -du[j][l - 1];
   }
 
-  // The controls of block b at step t: v = g(u_t + du), and the control cost
-  // of du with nu and R = lambda/2 inv(Sigma_u).
-  void draw_controls(GaussianLanes<kLanes>& g, int b, int t, float (&v)[6][kLanes], float (&cc)[kLanes]) const {
+  // The mean the samples of group g are drawn around at step t.
+  const float* group_mean(int g, int t) const {
+    return g == kPlanGroup ? u_[t] : (g == kAncillaryGroup ? anc_[t] : kZeroControl);
+  }
+
+  // What the rollout keeps beyond S_k when the temperature adapts or groups
+  // mix: dt sum q and dt sum cc apart, and the sums of the mixture
+  // correction (proposals.hpp): cross[j][l] = sum r du D_ij, square[j] = sum r D_ij^2.
+  struct BlockSplit {
+    alignas(64) float state[kLanes] = {};
+    alignas(64) float control[kLanes] = {};
+    alignas(64) float cross[kMaxGroups][kLanes] = {};
+    float square[kMaxGroups] = {};
+  };
+
+  // The controls of block b at step t: v = g(M_t + du) around the block's
+  // group mean M (u_t for the plan), and the control cost of du with nu and
+  // R = lambda/2 inv(Sigma_u).
+  void draw_controls(GaussianLanes<kLanes>& g, int b, int t, float (&v)[6][kLanes], float (&cc)[kLanes],
+                     BlockSplit* split) const {
     alignas(64) float du[6][kLanes];
     draw_noise(g, b, du);
+    const int group = layout_.group_of_block(b);
+    const float* mean = group_mean(group, t);
     const float k_quad = 0.5f * (1.0f - 1.0f / params_.nu);
     for (int l = 0; l < kLanes; ++l) cc[l] = 0.0f;
     for (int j = 0; j < 6; ++j) {
-      const float u = u_[t][j], lo = params_.u_min(j), hi = params_.u_max(j), r = r_[j];
+      const float u = mean[j], lo = params_.u_min(j), hi = params_.u_max(j), r = r_[j];
       for (int l = 0; l < kLanes; ++l) {
         v[j][l] = clamp(u + du[j][l], lo, hi);  // g(v) inside the dynamics
         cc[l] += r * (k_quad * du[j][l] * du[j][l] + u * du[j][l] + 0.5f * u * u);
+      }
+    }
+    if (!split || !layout_.mixed()) return;
+    for (int o = 0; o < kMaxGroups; ++o) {
+      if (o == group || layout_.alpha[o] <= 0.0f) continue;
+      const float* other = group_mean(o, t);
+      for (int j = 0; j < 6; ++j) {
+        const float d = mean[j] - other[j], rd = r_[j] * d;
+        split->square[o] += rd * d;
+        for (int l = 0; l < kLanes; ++l) split->cross[o][l] += rd * du[j][l];
       }
     }
   }
 
   // Rolls the block out. total[l] receives S_k = dt * sum_t running cost; if
   // per_step is given (cost-to-go weighting), per_step[t][l] receives the
-  // step's own term. Whole-trajectory weighting stores nothing per step.
-  // The cost at x_t+1 comes before the step out of it, so that a model may
-  // fuse the two (ModelFusesCostAndStep); the noise is drawn in step order.
-  void simulate_block(const StateVector& x0, int b, float (*per_step)[kLanes], float (&total)[kLanes]) const {
+  // step's own term; if split is, its sums. Whole-trajectory weighting stores
+  // nothing per step. The cost at x_t+1 comes before the step out of it, so
+  // that a model may fuse the two (ModelFusesCostAndStep); the noise is drawn
+  // in step order.
+  void simulate_block(const StateVector& x0, int b, float (*per_step)[kLanes], float (&total)[kLanes],
+                      BlockSplit* split) const {
     GaussianLanes<kLanes> g;
     g.seed(params_.seed, step_, static_cast<std::uint64_t>(b) * kLanes);
     alignas(64) float x[kStateDim][kLanes];
@@ -183,7 +221,7 @@ class MppiCore {
     // one call site each, so that the inlined model code is not duplicated.
     for (int t = 0; t <= T; ++t) {
       const bool has_cost = t > 0, has_step = t < T;
-      if (has_step) draw_controls(g, b, t, v, cc[t & 1]);
+      if (has_step) draw_controls(g, b, t, v, cc[t & 1], split);
       alignas(64) float q[kLanes] = {};  // written when has_cost; zeroed for GCC's flow analysis
       if constexpr (ModelFusesCostAndStep<Model>::value) {
         if (has_cost && has_step) {
@@ -203,14 +241,35 @@ class MppiCore {
         total[l] += c;
         if (per_step) per_step[t - 1][l] = c;
       }
+      if (split)
+        for (int l = 0; l < kLanes; ++l) {
+          split->state[l] += params_.dt * q[l];
+          split->control[l] += params_.dt * cc[(t - 1) & 1][l];
+        }
     }
   }
 
   void rollout_block(const StateVector& x0, int b, int w) {
     const bool ctg = params_.weighting == Weighting::kCostToGo;
+    const bool split_costs = params_.ess_fraction > 0.0f || layout_.mixed();
     alignas(64) float total[kLanes];
-    simulate_block(x0, b, ctg ? scratch_[w] : nullptr, total);
-    for (int l = 0; l < kLanes && b * kLanes + l < K; ++l) cost_[b * kLanes + l] = finite_or_inf(total[l]);
+    BlockSplit split;
+    simulate_block(x0, b, ctg ? scratch_[w] : nullptr, total, split_costs ? &split : nullptr);
+    for (int l = 0; l < kLanes && b * kLanes + l < K; ++l) {
+      const int k = b * kLanes + l;
+      cost_[k] = finite_or_inf(total[l]);
+      if (!split_costs) continue;
+      float correction = 0.0f;
+      if (layout_.mixed()) {
+        float h[kMaxGroups];
+        for (int o = 0; o < kMaxGroups; ++o)
+          h[o] = params_.dt * (split.cross[o][l] + 0.5f * split.square[o]) / params_.nu;
+        correction = mixture_correction(layout_, layout_.group_of_block(b), h, params_.lambda);
+        cost_[k] = finite_or_inf(total[l] + correction);
+      }
+      state_cost_[k] = split.state[l];
+      log_ratio_[k] = (split.control[l] + correction) / params_.lambda;
+    }
     if (!ctg) return;
     cost_to_go<T, kLanes>(scratch_[w]);
     for (int t = 0; t < T; ++t)
@@ -221,7 +280,8 @@ class MppiCore {
   }
 
   // The statistics of the sample costs and each step's minimum cost (the
-  // cost-to-go's, or S_min for whole trajectories). False if no sample is
+  // cost-to-go's, or S_min for whole trajectories); with a target ESS, the
+  // temperature and the exponents of the weights. False if no sample is
   // finite.
   bool compute_weights() {
     stats_ = whole_trajectory_stats(cost_, params_.lambda);
@@ -231,6 +291,13 @@ class MppiCore {
       for (int w = 1; w < W; ++w) m = ctg_min_[w][t] < m ? ctg_min_[w][t] : m;
       min_[t] = params_.weighting == Weighting::kCostToGo ? m : stats_.min_cost;
     }
+    if (params_.ess_fraction > 0.0f) {
+      const TemperatureChoice c =
+          fit_temperature(state_cost_, log_ratio_, stats_.valid_samples, params_.ess_fraction, params_.lambda_min,
+                          params_.lambda_max, exponent_, stats_.effective_samples);
+      stats_.lambda = c.lambda;
+      stats_.fit = c.fit;
+    }
     return true;
   }
 
@@ -238,12 +305,14 @@ class MppiCore {
     float(&c)[T][kLanes] = scratch_[w];
     if (params_.weighting == Weighting::kCostToGo) {
       alignas(64) float total[kLanes];
-      simulate_block(x0, b, c, total);  // the same rollout again: the same bits
+      simulate_block(x0, b, c, total, nullptr);  // the same rollout again: the same bits
       cost_to_go<T, kLanes>(c);
     }
     GaussianLanes<kLanes> g;
     g.seed(params_.seed, step_, static_cast<std::uint64_t>(b) * kLanes);
     const float inv_lambda = 1.0f / params_.lambda;
+    const bool adaptive = params_.ess_fraction > 0.0f;
+    const int group = layout_.group_of_block(b);
     alignas(64) float weight[kLanes] = {};
     float weight_sum = 0.0f;
     for (int t = 0; t < T; ++t) {
@@ -255,7 +324,7 @@ class MppiCore {
           const int k = b * kLanes + l;
           const float s = k >= K ? std::numeric_limits<float>::infinity()
                                  : (params_.weighting == Weighting::kCostToGo ? finite_or_inf(c[t][l]) : cost_[k]);
-          weight[l] = weight_exp(-(s - min_[t]) * inv_lambda);
+          weight[l] = adaptive ? (k >= K ? 0.0f : weight_exp(-exponent_[k])) : weight_exp(-(s - min_[t]) * inv_lambda);
           weight_sum += weight[l];
         }
       }
@@ -264,9 +333,25 @@ class MppiCore {
       float block_sum[6] = {};
       for (int j = 0; j < 6; ++j)
         for (int l = 0; l < kLanes; ++l) block_sum[j] += weight[l] * du[j][l];
+      if (group != kPlanGroup) {  // V - U = (M - U) + du
+        const float* mean = group_mean(group, t);
+        for (int j = 0; j < 6; ++j) block_sum[j] += weight_sum * (mean[j] - u_[t][j]);
+      }
       sums_.add(w, t, weight_sum, block_sum);
     }
   }
+
+  // The model's ancillary sequence from x0, within the bounds g(v).
+  void make_ancillary(const StateVector& x0) {
+    if constexpr (ModelHasAncillary<Model>::value) {
+      model_.template ancillary_sequence<T>(x0, params_.dt, anc_);
+      for (int t = 0; t < T; ++t)
+        for (int j = 0; j < 6; ++j) anc_[t][j] = clamp(finite_or_zero(anc_[t][j]), params_.u_min(j), params_.u_max(j));
+    } else {
+      static_cast<void>(x0);
+    }
+  }
+  static float finite_or_zero(float x) { return dmath::is_finite(x) ? x : 0.0f; }
 
   void apply_update() {
     for (int t = 0; t < T; ++t) {
@@ -291,6 +376,12 @@ class MppiCore {
   SavitzkyGolay9 smoother_;
   bool skipped_[W] = {};
   float cost_[K] = {};
+  float state_cost_[K] = {};  // dt sum q, when the temperature adapts or groups mix
+  float log_ratio_[K] = {};   // the control cost (with the mixture correction) / lambda
+  float exponent_[K] = {};    // the adapted weights are exp(-exponent_)
+  GroupLayout layout_;
+  float anc_[T][6] = {};  // the ancillary sequence of this step [m/s, rad/s]
+  static constexpr float kZeroControl[6] = {};
   float min_[T] = {};
   float ctg_min_[W][T] = {};
   WeightedSums<W, T> sums_;

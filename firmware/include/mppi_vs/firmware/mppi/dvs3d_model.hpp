@@ -4,6 +4,8 @@
 #pragma once
 
 #include "mppi_vs/firmware/feature_frame.hpp"
+#include "mppi_vs/firmware/mppi/proposals.hpp"
+#include "mppi_vs/model/pinv.hpp"
 
 namespace mppi_vs::mppi {
 
@@ -48,6 +50,31 @@ struct Dvs3dModel {
   void make_state(const FeatureFrame<float>& f, const std::array<float, kNumPoints>&, float (&x)[kStateDim]) const {
     for (int i = 0; i < kNumPoints; ++i)
       for (int c = 0; c < 3; ++c) x[3 * i + c] = f.cP[i](c);
+  }
+
+  /// The ancillary law (proposals.hpp): C-3DVS, v = -gain pinv(L_3d) (P - P*),
+  /// rolled out from x0 over T steps of dt [s].
+  static constexpr bool kHasAncillary = true;
+  AncillaryLaw ancillary;
+  template <int T>
+  void ancillary_sequence(const float (&x0)[kStateDim], float dt, float (&u)[T][6]) const {
+    roll_out_law<Dvs3dModel, T>(*this, x0, dt, u, [this](const float(&x)[kStateDim][1], float(&v)[6][1]) {
+      double L[kStateDim][6], e[kStateDim], sol[6];  // in double, as IbvsModel's
+      for (int i = 0; i < kNumPoints; ++i) {         // dP/dt = -v - w x P (step_points_3d)
+        const float X = x[3 * i][0], Y = x[3 * i + 1][0], Z = x[3 * i + 2][0];
+        const float rows[3][6] = {
+            {-1.0f, 0.0f, 0.0f, 0.0f, -Z, Y}, {0.0f, -1.0f, 0.0f, Z, 0.0f, -X}, {0.0f, 0.0f, -1.0f, -Y, X, 0.0f}};
+        for (int r = 0; r < 3; ++r) {
+          for (int c = 0; c < 6; ++c) L[3 * i + r][c] = static_cast<double>(rows[r][c]);
+          e[3 * i + r] = static_cast<double>(x[3 * i + r][0] - p_star[3 * i + r]);
+        }
+      }
+      if (!least_squares_normal(L, e, sol)) return false;
+      float step[6];
+      for (int c = 0; c < 6; ++c) step[c] = static_cast<float>(sol[c]);
+      ancillary.command(step, v);
+      return true;
+    });
   }
 
   template <int L>

@@ -14,7 +14,9 @@
 #include <limits>
 
 #include "mppi_vs/firmware/classical.hpp"
+#include "mppi_vs/firmware/mppi/proposals.hpp"
 #include "mppi_vs/model/afma6.hpp"
+#include "mppi_vs/model/pinv.hpp"
 
 namespace mppi_vs::mppi {
 
@@ -40,6 +42,10 @@ struct IbvsModel {
   /// that with the term on a step before observe_joints is refused.
   float q_now[6] = {kNoReading, kNoReading, kNoReading, kNoReading, kNoReading, kNoReading};
   float qdot_map[6][6] = {};  ///< q_dot = qdot_map v_c [m/s, rad/s] near q_now
+  /// The ancillary law of the proposal groups (proposals.hpp): C-IBVS with
+  /// this model's L_hat case, v = -gain pinv(L_hat) (s - s*).
+  static constexpr bool kHasAncillary = true;
+  AncillaryLaw ancillary;
 
   /// The joint term's bounds: the limits less margin on each side [m, rad],
   /// computed in T and rounded once to float.
@@ -82,6 +88,15 @@ struct IbvsModel {
       x[2 * kNumPoints + i] = Z[i];
     }
     for (int j = 0; j < 6; ++j) x[kJoint0 + j] = joint_limits ? q_now[j] : 0.0f;
+  }
+
+  /// The C-IBVS law rolled out in this model from x0 over T steps of dt [s]:
+  /// u[t] is the twist [m/s, rad/s] the law commands at the predicted x_t.
+  /// Where L_hat loses rank the rest of the sequence is zero.
+  template <int T>
+  void ancillary_sequence(const float (&x0)[kStateDim], float dt, float (&u)[T][6]) const {
+    roll_out_law<IbvsModel, T>(
+        *this, x0, dt, u, [this](const float(&x)[kStateDim][1], float(&v)[6][1]) { return classical_twist(x, v); });
   }
 
   template <int L>
@@ -133,6 +148,37 @@ struct IbvsModel {
   }
 
  private:
+  // The C-IBVS twist at state x (lane 0), with the interaction rows of
+  // step_case; false (v zero) if L_hat is singular.
+  bool classical_twist(const float (&x)[kStateDim][1], float (&v)[6][1]) const {
+    // The normal equations in double: they square L_hat's condition number
+    // (the t_x / w_y ambiguity of four coplanar points makes it ~100).
+    double L[2 * kNumPoints][6], e[2 * kNumPoints], sol[6];
+    const float fu = cam_hat.fu, fv = cam_hat.fv, u0 = cam_hat.u0, v0 = cam_hat.v0;
+    const bool current = l_case != InteractionCase::kDesired, desired = !current || l_case == InteractionCase::kMean;
+    const float w_cur = l_case == InteractionCase::kMean ? 0.5f : 1.0f, w_des = w_cur;
+    for (int i = 0; i < kNumPoints; ++i) {
+      const float ub = x[2 * i][0] - u0, vb = x[2 * i + 1][0] - v0;
+      const float Z = l_case == InteractionCase::kCurrentDesiredDepth ? z_star[i] : x[2 * kNumPoints + i][0];
+      const float iz = 1.0f / Z;
+      const float lu[6] = {-fu * iz, 0.0f, ub * iz, ub * vb / fv, -(fu + ub * ub / fu), fu / fv * vb};
+      const float lv[6] = {0.0f, -fv * iz, vb * iz, fv + vb * vb / fv, -ub * vb / fu, -fv / fu * ub};
+      for (int c = 0; c < 6; ++c) {
+        L[2 * i][c] =
+            static_cast<double>((current ? w_cur * lu[c] : 0.0f) + (desired ? w_des * l_star[2 * i][c] : 0.0f));
+        L[2 * i + 1][c] =
+            static_cast<double>((current ? w_cur * lv[c] : 0.0f) + (desired ? w_des * l_star[2 * i + 1][c] : 0.0f));
+      }
+      e[2 * i] = static_cast<double>(x[2 * i][0] - s_star[2 * i]);
+      e[2 * i + 1] = static_cast<double>(x[2 * i + 1][0] - s_star[2 * i + 1]);
+    }
+    if (!least_squares_normal(L, e, sol)) return false;
+    float step[6];
+    for (int c = 0; c < 6; ++c) step[c] = static_cast<float>(sol[c]);
+    ancillary.command(step, v);
+    return true;
+  }
+
   template <InteractionCase kCase, int L>
   void step_case(float (&x)[kStateDim][L], const float (&v)[6][L], float dt) const {
     constexpr bool kUseCurrent = kCase != InteractionCase::kDesired;

@@ -8,6 +8,11 @@
 //   static constexpr bool kFusesCostAndStep = true;
 //   template <int L> void cost_then_step(float (&x)[kStateDim][L], float (&q)[L],
 //                                        const float (&v)[6][L], float dt) const;
+// and optionally an ancillary sequence for the proposal groups (proposals.hpp),
+// the model's classical law rolled out in its own prediction from x0:
+//   static constexpr bool kHasAncillary = true;
+//   template <int T> void ancillary_sequence(const float (&x0)[kStateDim], float dt,
+//                                            float (&u)[T][6]) const;
 #pragma once
 
 #include <type_traits>
@@ -19,5 +24,11 @@ template <class M, class = void>
 struct ModelFusesCostAndStep : std::false_type {};
 template <class M>
 struct ModelFusesCostAndStep<M, std::enable_if_t<M::kFusesCostAndStep>> : std::true_type {};
+
+/// True for a model that declares kHasAncillary = true.
+template <class M, class = void>
+struct ModelHasAncillary : std::false_type {};
+template <class M>
+struct ModelHasAncillary<M, std::enable_if_t<M::kHasAncillary>> : std::true_type {};
 
 }  // namespace mppi_vs::mppi

@@ -1,4 +1,7 @@
-// Parameters of the MPPI core (Section III-A; defaults of Table I).
+// Parameters of the MPPI core (Section III-A). The defaults are the
+// project's recommendation, Table I plus the mechanisms below that go beyond
+// the paper (antithetic pairs, the noise-free samples, the adaptive
+// temperature, the ancillary proposal); paper_params() is Table I as printed.
 #pragma once
 
 #include <cstdint>
@@ -18,8 +21,11 @@ enum class Weighting : std::uint8_t {
 };
 
 struct MppiParams {
-  float lambda = 100.0f;  ///< inverse temperature
-  float nu = 1000.0f;     ///< exploration variance, only in the control cost
+  /// The temperature lambda: of the weights exp(-S / lambda) unless
+  /// ess_fraction adapts them, and always the scale of the control cost's
+  /// R = lambda/2 inv(Sigma).
+  float lambda = 100.0f;
+  float nu = 1000.0f;  ///< exploration variance, only in the control cost
   /// Variance of du. Default: the paper's Table I numbers read as standard
   /// deviations (0.02 m/s, 0.01 m/s, ...), squared; see sigma_u_reading() below.
   Vec6<float> sigma2 = (Vec6<float>() << 4e-4f, 1e-4f, 1e-4f, 4e-4f, 4e-4f, 1e-4f).finished();
@@ -31,15 +37,27 @@ struct MppiParams {
   Vec6<float> u_max = Vec6<float>::Constant(std::numeric_limits<float>::infinity());
   float dt = 0.02f;  ///< control period and rollout step [s]
   Weighting weighting = Weighting::kWholeTrajectory;
-  bool keep_nominal_sample = false;  ///< sample 0 uses du = 0
+  bool keep_nominal_sample = true;  ///< the first sample of each group uses du = 0 (beyond the paper)
   /// Antithetic pairs: sample 2i+1 uses -du of sample 2i. The estimate of
   /// eq. 13 stays unbiased, and the even part of the cost (the squared drift
   /// of the noise, which says nothing about the gradient) no longer decides
   /// the weights inside a pair. With keep_nominal_sample, samples 0 and 1
   /// are both noise-free.
-  bool antithetic = false;
+  bool antithetic = true;                            ///< beyond the paper
   Smoothing smoothing = Smoothing::kSavitzkyGolay9;  ///< of the sequence after each update (smoothing.hpp)
   std::uint64_t seed = 1;
+  /// Adaptive temperature (temperature.hpp), beyond the paper: 0 keeps the
+  /// weights at lambda; gamma in (0, 1] chooses, each step, the weights'
+  /// temperature in [lambda_min, lambda_max] at which the effective sample
+  /// size is gamma K. Whole-trajectory weighting only.
+  float ess_fraction = 0.1f;
+  float lambda_min = 1e-6f, lambda_max = 1e9f;
+  /// Proposal groups (proposals.hpp), beyond the paper: the share of the K
+  /// samples drawn around the model's ancillary (classical-law) sequence and
+  /// around the zero sequence (brake), each rounded to whole blocks; the rest
+  /// is drawn around the previous plan. Both 0: the paper's sampler.
+  float ancillary_fraction = 0.25f;
+  float brake_fraction = 0.0f;
 
   /// Symmetric bounds |v_i| <= v_max, |w_i| <= w_max.
   void set_bounds(float v_max, float w_max) {
@@ -49,6 +67,18 @@ struct MppiParams {
     }
   }
 };
+
+/// Table I as printed (the paper's sampler: one group around the plan, i.i.d.
+/// noise, a fixed temperature), with the defaults' Sigma_u reading.
+inline MppiParams paper_params() {
+  MppiParams p;
+  p.keep_nominal_sample = false;
+  p.antithetic = false;
+  p.ess_fraction = 0.0f;
+  p.ancillary_fraction = 0.0f;
+  p.brake_fraction = 0.0f;
+  return p;
+}
 
 /// How the paper's Sigma_u numbers (Table I) become sigma2 and cost_sigma2.
 /// The paper is ambiguous; kStdDevAndCost is the default because it is the
@@ -85,6 +115,15 @@ inline Status validate(const MppiParams& p) {
   if (p.smoothing != Smoothing::kNone && p.smoothing != Smoothing::kSavitzkyGolay9) return Status::kInvalidParameter;
   if (p.weighting != Weighting::kWholeTrajectory && p.weighting != Weighting::kCostToGo)
     return Status::kInvalidParameter;
+  const bool adaptive = p.ess_fraction != 0.0f;
+  if (!(p.ess_fraction >= 0.0f && p.ess_fraction <= 1.0f)) return Status::kInvalidTemperature;
+  if (adaptive && !(p.lambda_min > 0.0f && p.lambda_max >= p.lambda_min && dmath::is_finite(p.lambda_max)))
+    return Status::kInvalidTemperature;
+  const float groups = p.ancillary_fraction + p.brake_fraction;
+  if (!(p.ancillary_fraction >= 0.0f) || !(p.brake_fraction >= 0.0f) || !(groups < 1.0f))
+    return Status::kInvalidParameter;
+  // The per-step weights of cost-to-go have no single temperature or mixture correction.
+  if ((adaptive || groups > 0.0f) && p.weighting == Weighting::kCostToGo) return Status::kInvalidParameter;
   return Status::kOk;
 }
 

@@ -47,6 +47,24 @@ struct PbvsModel {
         for (int c = 0; c < 3; ++c) x[6 + 3 * i + c] = f.cP[i](c);
   }
 
+  /// The ancillary law (proposals.hpp): C-PBVS, v = -gain c*R_c^T c*t_c,
+  /// w = -gain theta-u, rolled out from x0 over T steps of dt [s].
+  static constexpr bool kHasAncillary = true;
+  AncillaryLaw ancillary;
+  template <int T>
+  void ancillary_sequence(const float (&x0)[kStateDim], float dt, float (&u)[T][6]) const {
+    roll_out_law<PbvsModel, T>(*this, x0, dt, u, [this](const float(&x)[kStateDim][1], float(&v)[6][1]) {
+      float R[3][3], err[6];
+      lanes::thetau_rotation(x[3][0], x[4][0], x[5][0], R);
+      for (int c = 0; c < 3; ++c) {
+        err[c] = R[0][c] * x[0][0] + R[1][c] * x[1][0] + R[2][c] * x[2][0];  // (R^T t)_c
+        err[3 + c] = x[3 + c][0];
+      }
+      ancillary.command(err, v);
+      return true;
+    });
+  }
+
   /// eq. 17 shares the rotation of x between the cost at x and the step out of it.
   static constexpr bool kFusesCostAndStep = kVis == PbvsVisibility::kEq17;
 

@@ -36,12 +36,36 @@ inline float weight_exp(float x) {
 /// A cost as it enters the weights: NaN and infinities become +inf (weight 0).
 inline float finite_or_inf(float s) { return dmath::is_finite(s) ? s : std::numeric_limits<float>::infinity(); }
 
+/// How the weights' temperature of the last solve() was found (temperature.hpp).
+enum class TemperatureFit : std::uint8_t {
+  kFixed = 0,      ///< MppiParams::lambda (no target effective sample size)
+  kOnTarget = 1,   ///< the effective sample size meets the target
+  kAtMinimum = 2,  ///< the target is met already at lambda_min (e.g. one valid sample suffices)
+  kAtMaximum = 3,  ///< not met even at lambda_max (degenerate costs: few valid or nearly tied)
+};
+
 /// Diagnostics of the last solve().
 struct SolveStats {
   float min_cost = 0.0f;        ///< smallest S_k
   float effective_samples = 0;  ///< (sum w)^2 / sum w^2 (whole-trajectory weights)
   int valid_samples = 0;        ///< samples with a finite cost
+  float lambda = 0.0f;          ///< the weights' temperature
+  TemperatureFit fit = TemperatureFit::kFixed;
 };
+
+/// (sum w)^2 / sum w^2 of w_k = exp(-(S_k - s_min) / lambda), in sample order
+/// (deterministic); +inf costs weigh 0. At least one S_k must equal s_min.
+template <int K>
+float effective_sample_size(const float (&cost)[K], float s_min, float lambda) {
+  float sum = 0.0f, sum_sq = 0.0f;
+  const float inv_lambda = 1.0f / lambda;
+  for (int k = 0; k < K; ++k) {
+    const float wk = weight_exp(-(cost[k] - s_min) * inv_lambda);
+    sum += wk;
+    sum_sq += wk * wk;
+  }
+  return sum * sum / sum_sq;
+}
 
 /// Over the K sample costs S_k (finite, or +inf for an invalid sample, as
 /// finite_or_inf gives them): the smallest, how many are finite, and the
@@ -57,15 +81,9 @@ SolveStats whole_trajectory_stats(const float (&cost)[K], float lambda) {
     if (cost[k] < std::numeric_limits<float>::infinity()) ++st.valid_samples;
   }
   if (st.valid_samples == 0) return st;
-  float sum = 0.0f, sum_sq = 0.0f;
-  const float inv_lambda = 1.0f / lambda;
-  for (int k = 0; k < K; ++k) {
-    const float wk = weight_exp(-(cost[k] - s_min) * inv_lambda);
-    sum += wk;
-    sum_sq += wk * wk;
-  }
   st.min_cost = s_min;
-  st.effective_samples = sum * sum / sum_sq;
+  st.lambda = lambda;
+  st.effective_samples = effective_sample_size(cost, s_min, lambda);
   return st;
 }
 

@@ -42,7 +42,7 @@ Status configure_ibvs_case0(Controller& c, const Target& target, bool joint_term
   m.set_target(target_of(target));
   m.joint_limits = joint_term;
   m.set_joint_bounds(afma6::JointLimits<double>::legacy(), 0.02);
-  return c.configure(mppi::MppiParams{}, m, cam);
+  return c.configure(mppi::paper_params(), m, cam);
 }
 
 /// The joint-term configuration's constant joint reading [m, rad]: mid-range,

@@ -38,7 +38,7 @@ template <class F>
 auto with_sweep_model(SweepScheme s, const Target& target, F&& f) {
   const auto cam = CameraIntrinsics<float>::paper();
   const VisualTarget<float> t = target_of(target);
-  mppi::MppiParams p;
+  mppi::MppiParams p = mppi::paper_params();
   switch (s) {
     case SweepScheme::kIbvsCase1:
     case SweepScheme::kIbvsCase2:
