@@ -34,7 +34,7 @@ target_link_libraries(test_platform PRIVATE mppi_vs_platform)
 if(MPPI_VS_BUILD_SIM)
   mppi_vs_add_test(test_sim_host sim_host/test_robot_sim.cpp sim_host/test_paper_tasks.cpp
     sim_host/test_mppi_tasks.cpp sim_host/test_scenario_table.cpp sim_host/test_campaign.cpp
-    sim_host/test_early_stop.cpp sim_host/test_mppi_paper.cpp sim_host/test_faults.cpp
+    sim_host/test_early_stop.cpp sim_host/test_mppi_paper.cpp sim_host/test_mppi_default.cpp sim_host/test_faults.cpp
     sim_host/test_qemu_op_count.cpp)
   target_link_libraries(test_sim_host PRIVATE mppi_vs_sim)
   target_compile_definitions(test_sim_host PRIVATE

@@ -56,3 +56,27 @@ TEST(Pinv, ZeroMatrixHasZeroPseudoInverse) {
   EXPECT_EQ(info.rank, 0);
   EXPECT_EQ(P.norm(), 0.0);
 }
+
+TEST(LeastSquaresNormal, MatchesThePseudoInverseAndRefusesARankDeficientMatrix) {
+  std::mt19937 gen(33);
+  std::normal_distribution<double> n(0.0, 1.0);
+  for (int i = 0; i < 100; ++i) {
+    double A[12][6], b[12], x[6];
+    Mat<double, 12, 6> Am;
+    Vec<double, 12> bm;
+    for (int r = 0; r < 12; ++r) {
+      bm(r) = b[r] = n(gen);
+      for (int c = 0; c < 6; ++c) Am(r, c) = A[r][c] = n(gen) * (c < 3 ? 1.0 : 0.5);
+    }
+    ASSERT_TRUE(least_squares_normal(A, b, x));
+    Mat<double, 6, 12> P;
+    ASSERT_EQ(pseudo_inverse(Am, P).rank, 6);
+    const Vec6<double> want = P * bm;
+    for (int c = 0; c < 6; ++c) EXPECT_NEAR(x[c], want(c), 1e-10 * want.norm()) << i << " " << c;
+  }
+  double A[8][6] = {}, b[8] = {1, 2, 3, 4, 5, 6, 7, 8}, x[6];
+  for (int r = 0; r < 8; ++r)
+    for (int c = 0; c < 5; ++c) A[r][c] = r == c ? 1.0 : 0.0;  // column 5 is zero
+  EXPECT_FALSE(least_squares_normal(A, b, x));
+  for (double xi : x) EXPECT_EQ(xi, 0.0);
+}

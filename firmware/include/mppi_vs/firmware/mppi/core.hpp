@@ -11,6 +11,12 @@
 // Integer addition is exact, so the result is the same for any number of
 // workers and any order of blocks.
 //
+// Beyond the paper (MppiParams' defaults; paper_params() turns them off):
+// the samples are drawn in groups around the plan, the model's ancillary
+// sequence and zero, with the mixture's importance weights (proposals.hpp,
+// sampler.hpp), and the weights' temperature is chosen each step for a
+// target effective sample size (temperature.hpp).
+//
 // What a Model provides: model_traits.hpp.
 #pragma once
 
@@ -24,6 +30,7 @@
 #include "mppi_vs/firmware/mppi/model_traits.hpp"
 #include "mppi_vs/firmware/mppi/params.hpp"
 #include "mppi_vs/firmware/mppi/proposals.hpp"
+#include "mppi_vs/firmware/mppi/sampler.hpp"
 #include "mppi_vs/firmware/mppi/temperature.hpp"
 #include "mppi_vs/firmware/mppi/weights.hpp"
 
@@ -83,7 +90,7 @@ class MppiCore {
     for (int i = 0; i < kStateDim; ++i)
       if (!dmath::is_finite(x0[i])) return Status::kNonFiniteInput;
     clear_accumulators();
-    if (layout_.alpha[kAncillaryGroup] > 0.0f) make_ancillary(x0);
+    if (layout_.alpha[kAncillaryGroup] > 0.0f) ancillary_within_bounds<T>(model_, x0, params_, anc_);
     if (!run_until_deadline(executor, kBlocks, deadline, skipped_, [&](int b, int w) { rollout_block(x0, b, w); }))
       return overrun(u0);
     if (!compute_weights()) {
@@ -138,67 +145,17 @@ class MppiCore {
       for (int t = 0; t < T; ++t) ctg_min_[w][t] = std::numeric_limits<float>::infinity();
   }
 
-  // The perturbations of block b at time t; lane 0 of each group's first
-  // block stays at du = 0 if the nominal sample is kept, and with antithetic pairs every
-  // odd lane mirrors the lane before it (its own stream is drawn, unused).
-  // Called in the same order by both passes, so both see the same noise.
-  void draw_noise(GaussianLanes<kLanes>& g, int b, float (&du)[6][kLanes]) const {
-    alignas(64) float z[6][kLanes];
-    g.next_pair(z[0], z[1]);
-    g.next_pair(z[2], z[3]);
-    g.next_pair(z[4], z[5]);
-    for (int j = 0; j < 6; ++j)
-      for (int l = 0; l < kLanes; ++l) du[j][l] = sigma_[j] * z[j][l];
-    if (params_.keep_nominal_sample && b == layout_.first_block(layout_.group_of_block(b)))
-      for (int j = 0; j < 6; ++j) du[j][0] = 0.0f;
-    if (params_.antithetic)  // kLanes is even: pairs never straddle blocks
-      for (int j = 0; j < 6; ++j)
-        for (int l = 1; l < kLanes; l += 2) du[j][l] = -du[j][l - 1];
-  }
-
   // The mean the samples of group g are drawn around at step t.
   const float* group_mean(int g, int t) const {
     return g == kPlanGroup ? u_[t] : (g == kAncillaryGroup ? anc_[t] : kZeroControl);
   }
 
-  // What the rollout keeps beyond S_k when the temperature adapts or groups
-  // mix: dt sum q and dt sum cc apart, and the sums of the mixture
-  // correction (proposals.hpp): cross[j][l] = sum r du D_ij, square[j] = sum r D_ij^2.
-  struct BlockSplit {
-    alignas(64) float state[kLanes] = {};
-    alignas(64) float control[kLanes] = {};
-    alignas(64) float cross[kMaxGroups][kLanes] = {};
-    float square[kMaxGroups] = {};
-  };
-
-  // The controls of block b at step t: v = g(M_t + du) around the block's
-  // group mean M (u_t for the plan), and the control cost of du with nu and
-  // R = lambda/2 inv(Sigma_u).
+  void draw_noise(GaussianLanes<kLanes>& g, int b, float (&du)[6][kLanes]) const {
+    draw_block_noise(params_, layout_, sigma_, g, b, du);
+  }
   void draw_controls(GaussianLanes<kLanes>& g, int b, int t, float (&v)[6][kLanes], float (&cc)[kLanes],
-                     BlockSplit* split) const {
-    alignas(64) float du[6][kLanes];
-    draw_noise(g, b, du);
-    const int group = layout_.group_of_block(b);
-    const float* mean = group_mean(group, t);
-    const float k_quad = 0.5f * (1.0f - 1.0f / params_.nu);
-    for (int l = 0; l < kLanes; ++l) cc[l] = 0.0f;
-    for (int j = 0; j < 6; ++j) {
-      const float u = mean[j], lo = params_.u_min(j), hi = params_.u_max(j), r = r_[j];
-      for (int l = 0; l < kLanes; ++l) {
-        v[j][l] = clamp(u + du[j][l], lo, hi);  // g(v) inside the dynamics
-        cc[l] += r * (k_quad * du[j][l] * du[j][l] + u * du[j][l] + 0.5f * u * u);
-      }
-    }
-    if (!split || !layout_.mixed()) return;
-    for (int o = 0; o < kMaxGroups; ++o) {
-      if (o == group || layout_.alpha[o] <= 0.0f) continue;
-      const float* other = group_mean(o, t);
-      for (int j = 0; j < 6; ++j) {
-        const float d = mean[j] - other[j], rd = r_[j] * d;
-        split->square[o] += rd * d;
-        for (int l = 0; l < kLanes; ++l) split->cross[o][l] += rd * du[j][l];
-      }
-    }
+                     BlockSplit<kLanes>* split) const {
+    draw_block_controls(params_, layout_, sigma_, r_, {u_[t], anc_[t], kZeroControl}, g, b, v, cc, split);
   }
 
   // Rolls the block out. total[l] receives S_k = dt * sum_t running cost; if
@@ -208,7 +165,7 @@ class MppiCore {
   // that a model may fuse the two (ModelFusesCostAndStep); the noise is drawn
   // in step order.
   void simulate_block(const StateVector& x0, int b, float (*per_step)[kLanes], float (&total)[kLanes],
-                      BlockSplit* split) const {
+                      BlockSplit<kLanes>* split) const {
     GaussianLanes<kLanes> g;
     g.seed(params_.seed, step_, static_cast<std::uint64_t>(b) * kLanes);
     alignas(64) float x[kStateDim][kLanes];
@@ -253,7 +210,7 @@ class MppiCore {
     const bool ctg = params_.weighting == Weighting::kCostToGo;
     const bool split_costs = params_.ess_fraction > 0.0f || layout_.mixed();
     alignas(64) float total[kLanes];
-    BlockSplit split;
+    BlockSplit<kLanes> split;
     simulate_block(x0, b, ctg ? scratch_[w] : nullptr, total, split_costs ? &split : nullptr);
     for (int l = 0; l < kLanes && b * kLanes + l < K; ++l) {
       const int k = b * kLanes + l;
@@ -261,10 +218,7 @@ class MppiCore {
       if (!split_costs) continue;
       float correction = 0.0f;
       if (layout_.mixed()) {
-        float h[kMaxGroups];
-        for (int o = 0; o < kMaxGroups; ++o)
-          h[o] = params_.dt * (split.cross[o][l] + 0.5f * split.square[o]) / params_.nu;
-        correction = mixture_correction(layout_, layout_.group_of_block(b), h, params_.lambda);
+        correction = split.correction(layout_, layout_.group_of_block(b), l, params_.dt, params_.nu, params_.lambda);
         cost_[k] = finite_or_inf(total[l] + correction);
       }
       state_cost_[k] = split.state[l];
@@ -340,18 +294,6 @@ class MppiCore {
       sums_.add(w, t, weight_sum, block_sum);
     }
   }
-
-  // The model's ancillary sequence from x0, within the bounds g(v).
-  void make_ancillary(const StateVector& x0) {
-    if constexpr (ModelHasAncillary<Model>::value) {
-      model_.template ancillary_sequence<T>(x0, params_.dt, anc_);
-      for (int t = 0; t < T; ++t)
-        for (int j = 0; j < 6; ++j) anc_[t][j] = clamp(finite_or_zero(anc_[t][j]), params_.u_min(j), params_.u_max(j));
-    } else {
-      static_cast<void>(x0);
-    }
-  }
-  static float finite_or_zero(float x) { return dmath::is_finite(x) ? x : 0.0f; }
 
   void apply_update() {
     for (int t = 0; t < T; ++t) {

@@ -21,6 +21,8 @@
 // the block's mean offset M_i - U plus its perturbations.
 #pragma once
 
+#include "mppi_vs/firmware/mppi/model_traits.hpp"
+#include "mppi_vs/firmware/mppi/params.hpp"
 #include "mppi_vs/firmware/mppi/weights.hpp"
 #include "mppi_vs/firmware/saturation.hpp"
 
@@ -112,6 +114,58 @@ inline float mixture_correction(const GroupLayout& layout, int i, const float (&
     sum += layout.alpha[j] * weight_exp(-(hj - m) * inv_lambda);
   }
   return lambda * (dmath::log(sum) - m * inv_lambda);
+}
+
+/// What the rollout of one block keeps beyond S_k when the temperature adapts
+/// or groups mix: dt sum q and dt sum cc apart [cost units], and the sums of
+/// the mixture correction, cross[j][l] = sum_t r du D_ij and square[j] =
+/// sum_t r D_ij^2 for the other groups j.
+template <int L>
+struct BlockSplit {
+  alignas(64) float state[L] = {};
+  alignas(64) float control[L] = {};
+  alignas(64) float cross[kMaxGroups][L] = {};
+  float square[kMaxGroups] = {};
+
+  /// Step t of a block of group i: its perturbations du and each group's mean
+  /// M_j,t (plan, ancillary, brake); r = diag R.
+  void add_cross_terms(const GroupLayout& layout, int i, const float* const (&means)[kMaxGroups], const float (&r)[6],
+                       const float (&du)[6][L]) {
+    for (int o = 0; o < kMaxGroups; ++o) {
+      if (o == i || layout.alpha[o] <= 0.0f) continue;
+      for (int j = 0; j < 6; ++j) {
+        const float d = means[i][j] - means[o][j], rd = r[j] * d;
+        square[o] += rd * d;
+        for (int l = 0; l < L; ++l) cross[o][l] += rd * du[j][l];
+      }
+    }
+  }
+
+  /// Lane l's mixture correction (mixture_correction) [cost units].
+  float correction(const GroupLayout& layout, int i, int l, float dt, float nu, float lambda) const {
+    float h[kMaxGroups];
+    for (int o = 0; o < kMaxGroups; ++o) h[o] = dt * (cross[o][l] + 0.5f * square[o]) / nu;
+    return mixture_correction(layout, i, h, lambda);
+  }
+};
+
+/// The model's ancillary sequence from x0 [m/s, rad/s], non-finite entries
+/// zeroed, within the bounds g(v) of p. Models without one leave it as is.
+template <int T, class Model>
+void ancillary_within_bounds(const Model& model, const float (&x0)[Model::kStateDim], const MppiParams& p,
+                             float (&u)[T][6]) {
+  if constexpr (ModelHasAncillary<Model>::value) {
+    model.template ancillary_sequence<T>(x0, p.dt, u);
+    for (int t = 0; t < T; ++t)
+      for (int j = 0; j < 6; ++j) {
+        const float x = dmath::is_finite(u[t][j]) ? u[t][j] : 0.0f;
+        u[t][j] = x < p.u_min(j) ? p.u_min(j) : (x > p.u_max(j) ? p.u_max(j) : x);
+      }
+  } else {
+    static_cast<void>(model);
+    static_cast<void>(x0);
+    static_cast<void>(p);
+  }
 }
 
 }  // namespace mppi_vs::mppi
