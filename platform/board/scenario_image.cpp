@@ -6,9 +6,9 @@
 //
 // MPPI_VS_IMAGE_PAPER selects the paper's configuration (2000 x 175),
 // MPPI_VS_IMAGE_JOINT_TERM the embedded one with the joint-limit term,
-// MPPI_VS_IMAGE_SWEEP the scheme sweep (every other MPPI model, one after
-// the other, scheme_sweep.hpp: exit 0 if every hash is the host's, else 1);
-// otherwise the embedded one.
+// MPPI_VS_IMAGE_DEFAULT the board's configuration (64 x 56 with the
+// default profile and the joint-limit term), MPPI_VS_IMAGE_SWEEP the scheme sweep (every other MPPI model, one
+// after the other, scheme_sweep.hpp: exit 0 if every hash is the host's, else 1); otherwise the embedded one.
 #include <cinttypes>
 #include <cstdio>
 #include <iterator>
@@ -32,6 +32,12 @@ constexpr int kSteps = kTask113PaperSteps;
 constexpr std::uint64_t kExpectedHash = kTask113HashPaper;
 constexpr const char* kConfig = "paper 2000x175";
 constexpr bool kJointTerm = false;
+#elif defined(MPPI_VS_IMAGE_DEFAULT)
+using Controller = scenario::BoardController;
+constexpr int kSteps = kTask113Steps;
+constexpr std::uint64_t kExpectedHash = kTask113HashDefault;
+constexpr const char* kConfig = "board: 64x56, default profile, joint-limit term";
+constexpr bool kJointTerm = true;
 #elif defined(MPPI_VS_IMAGE_JOINT_TERM)
 using Controller = scenario::EmbeddedController;
 constexpr int kSteps = kTask113Steps;
@@ -123,7 +129,12 @@ int main() {
   platform::SysTickClock clock;
   clock.start();
   const double tpi = ticks_per_instruction(clock);
-  if (scenario::configure_ibvs_case0(g_controller, kTask113Target, kJointTerm) != Status::kOk) {
+#if defined(MPPI_VS_IMAGE_DEFAULT)
+  const Status configured = scenario::configure_ibvs_default(g_controller, kTask113Target);
+#else
+  const Status configured = scenario::configure_ibvs_case0(g_controller, kTask113Target, kJointTerm);
+#endif
+  if (configured != Status::kOk) {
     std::printf("configure failed\n");
     return 2;
   }

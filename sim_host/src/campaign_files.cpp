@@ -71,13 +71,21 @@ void data_lines(std::istream& f, std::vector<std::pair<int, std::string>>& out) 
 bool parse_test_row(const std::string& line, const std::string& extra, CampaignTest& t, std::string& why) {
   const std::vector<std::string> f = split(line, ';');
   if (f.size() != 7) return why = "expected 7 ';'-separated fields", false;
-  int counts[4];
-  for (int i = 0; i < 4; ++i)
-    if (!to_int(trim(f[3 + static_cast<size_t>(i)]), counts[i]) || counts[i] < 0) return why = "bad paper count", false;
+  int counts[4] = {0, 0, 0, 0};
+  int dashes = 0;  // "-": a row the paper does not report
+  for (int i = 0; i < 4; ++i) {
+    const std::string c = trim(f[3 + static_cast<size_t>(i)]);
+    if (c == "-") {
+      ++dashes;
+      continue;
+    }
+    if (!to_int(c, counts[i]) || counts[i] < 0) return why = "bad paper count", false;
+  }
+  if (dashes != 0 && dashes != 4) return why = "paper counts: four numbers or four '-'", false;
   if (!to_int(trim(f[0]), t.id) || t.id < 1) return why = "bad test id", false;
   t.description = trim(f[1]);
   t.args = trim(f[2]);
-  t.paper = PaperRow{counts[0], counts[1], counts[2], counts[3]};
+  t.paper = PaperRow{counts[0], counts[1], counts[2], counts[3], dashes == 0};
   CliOptions opt;
   opt.spec.oMc_desired = paper_desired_pose_1<double>();
   std::vector<std::string> tokens = words(t.args);

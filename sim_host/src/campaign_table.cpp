@@ -63,17 +63,19 @@ std::string test_rows(const std::vector<CampaignTest>& tests, const std::map<int
     const auto it = by_test.find(t.id);
     const PaperRow& p = t.paper;
     const double paper_rate = 100.0 * p.n_success / 120.0;
+    const std::string paper = p.reported
+                                  ? counts(p.r_lm, p.p_out, p.r_jl, p.n_success) + " | " + fmt("%.1f%%", paper_rate)
+                                  : std::string("- | -");
     s += "| " + std::to_string(t.id) + " | " + t.description + " | ";
     if (it == by_test.end()) {
-      s += "0 | - | - | " + counts(p.r_lm, p.p_out, p.r_jl, p.n_success) + " | " + fmt("%.1f%%", paper_rate) +
-           " | - | - |\n";
+      s += "0 | - | - | " + paper + " | - | - |\n";
       continue;
     }
     const Tally& a = it->second;
     const double rate = 100.0 * a.success / a.n;
     s += std::to_string(a.n) + " | " + counts(a.r_lm, a.p_out, a.r_jl, a.success) + " | " + fmt("%.1f%%", rate) +
-         " | " + counts(p.r_lm, p.p_out, p.r_jl, p.n_success) + " | " + fmt("%.1f%%", paper_rate) + " | " +
-         fmt("%+.1f", rate - paper_rate) + " | " + time_stats(a.times) + " |\n";
+         " | " + paper + " | " + (p.reported ? fmt("%+.1f", rate - paper_rate) : std::string("-")) + " | " +
+         time_stats(a.times) + " |\n";
   }
   return s;
 }

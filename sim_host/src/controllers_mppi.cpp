@@ -66,6 +66,7 @@ std::unique_ptr<HostController> build_for_size(const TaskSpec& spec, const Model
   if (K == 100 && T == 175) return build<Model, 100, 175>(spec, model, cam_hat, error);
   if (K == 128 && T == 64) return build<Model, 128, 64>(spec, model, cam_hat, error);
   if (K == 64 && T == 64) return build<Model, 64, 64>(spec, model, cam_hat, error);  // the embedded configuration
+  if (K == 64 && T == 56) return build<Model, 64, 56>(spec, model, cam_hat, error);  // the board's (default profile)
   if (K == 32 && T == 20) return build<Model, 32, 20>(spec, model, cam_hat, error);
   if (error) {
     *error = "no compiled MPPI configuration K=" + std::to_string(K) + " T=" + std::to_string(T) + "; compiled:";
@@ -79,7 +80,7 @@ std::unique_ptr<HostController> build_for_size(const TaskSpec& spec, const Model
 
 const std::vector<std::pair<int, int>>& compiled_mppi_configs() {
   static const std::vector<std::pair<int, int>> configs = {{2000, 175}, {1000, 250}, {2000, 50}, {100, 175},
-                                                           {128, 64},   {64, 64},    {32, 20}};
+                                                           {128, 64},   {64, 64},    {64, 56},   {32, 20}};
   return configs;
 }
 

@@ -47,9 +47,10 @@ void emit_floats(std::string& s, const float* v, int n) {
 }
 
 template <class Controller>
-std::uint64_t host_hash(const RecordedScenario& rec, int n, bool joint_term = false) {
+std::uint64_t host_hash(const RecordedScenario& rec, int n, bool joint_term = false,
+                        const mppi::MppiParams& params = mppi::paper_params()) {
   auto c = std::make_unique<Controller>();
-  if (scenario::configure_ibvs_case0(*c, rec.target, joint_term) != Status::kOk) return 0;
+  if (scenario::configure_ibvs_case0(*c, rec.target, joint_term, params) != Status::kOk) return 0;
   const afma6::Joints<double> q = scenario::joint_term_reading();
   return scenario::replay(
              *c, rec.steps.data(), n, [] { return std::uint64_t{0}; }, joint_term ? &q : nullptr)
@@ -138,6 +139,10 @@ std::string task113_scenario_source() {
   s += buf;
   std::snprintf(buf, sizeof buf, "inline constexpr unsigned long long kTask113HashJointTerm = 0x%016llxull;\n",
                 static_cast<unsigned long long>(host_hash<scenario::EmbeddedController>(rec, kScenarioSteps, true)));
+  s += buf;
+  std::snprintf(buf, sizeof buf, "inline constexpr unsigned long long kTask113HashDefault = 0x%016llxull;\n",
+                static_cast<unsigned long long>(
+                    host_hash<scenario::BoardController>(rec, kScenarioSteps, true, mppi::MppiParams{})));
   s += buf;
   s += "// The scheme sweep (scheme_sweep.hpp), in SweepScheme order; 0 for a replay that failed.\n"
        "inline constexpr unsigned long long kTask113HashSweep[" +

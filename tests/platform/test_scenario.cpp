@@ -52,6 +52,21 @@ TEST(Scenario, JointTermConfigurationMatchesHostHash) {
   EXPECT_NE(h, kTask113HashEmbedded);
 }
 
+// The board's configuration: the default profile (adaptive temperature,
+// C-IBVS ancillary proposal, antithetic pairs, noise-free samples) with the
+// joint-limit term, at the board's size.
+TEST(Scenario, DefaultConfigurationMatchesHostHash) {
+  auto c = std::make_unique<scenario::BoardController>();
+  ASSERT_EQ(scenario::configure_ibvs_default(*c, kTask113Target), Status::kOk);
+  const afma6::Joints<double> q = scenario::joint_term_reading();
+  const scenario::ReplayResult r = scenario::replay(
+      *c, kTask113, kTask113Steps, [] { return std::uint64_t{0}; }, &q);
+  std::printf("hash default=%016" PRIx64 "\n", r.hash);
+  EXPECT_EQ(r.status, Status::kOk);
+  EXPECT_EQ(r.hash, kTask113HashDefault);
+  EXPECT_NE(r.hash, kTask113HashJointTerm);
+}
+
 // Every other MPPI model (IBVS CASE #1-#3, 3DVS, PBVS with each visibility
 // variant) replayed on this target gives the host's bits: their lane kernels
 // are vectorized differently on each architecture. The hashes must differ

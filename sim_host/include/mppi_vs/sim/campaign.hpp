@@ -16,6 +16,7 @@ namespace mppi_vs::sim {
 /// The paper's Table II row of a test: counts over its 120 poses.
 struct PaperRow {
   int r_lm = 0, p_out = 0, r_jl = 0, n_success = 0;
+  bool reported = true;  ///< false for a row the paper does not have (counts written "-")
 };
 
 /// One row of the tests file: id;description;mppi_vs_sim flags;paper counts.

@@ -1,7 +1,9 @@
 // The controller configurations of the firmware image and of the
 // cross-target hash test: MPPI-IBVS CASE #0 with the paper's parameters at
-// the embedded size and at the paper's size, one worker (the board's), and
-// the embedded size with the joint-limit term.
+// the embedded size and at the paper's size, one worker (the board's), the
+// embedded size with the joint-limit term, and the board's configuration:
+// the embedded size with the default profile (MppiParams' defaults and the
+// joint-limit term).
 #pragma once
 
 #include "mppi_vs/firmware/mppi/controller.hpp"
@@ -14,6 +16,13 @@ namespace mppi_vs::scenario {
 inline constexpr int kEmbeddedSamples = 64;
 inline constexpr int kEmbeddedHorizon = 64;
 using EmbeddedController = mppi::MppiController<mppi::IbvsModel, kEmbeddedSamples, kEmbeddedHorizon, 1>;
+/// The board's configuration: the default profile's step (its ancillary
+/// rollout, adaptive temperature and mixture terms) at K = 64, T = 56 fits the
+/// 20 ms period with 30 % margin on the Cortex-M7 timing model; at 64 x 64 it
+/// does not (toolchain/README.md).
+inline constexpr int kBoardSamples = 64;
+inline constexpr int kBoardHorizon = 56;
+using BoardController = mppi::MppiController<mppi::IbvsModel, kBoardSamples, kBoardHorizon, 1>;
 /// The paper's configuration (Table I).
 using PaperController = mppi::MppiController<mppi::IbvsModel, 2000, 175, 1>;
 
@@ -31,10 +40,12 @@ inline VisualTarget<float> target_of(const Target& t) {
   return v;
 }
 
-/// MPPI-IBVS CASE #0, Table I parameters, seed 1, paper camera; with
-/// joint_term, the joint-limit term on the legacy Afma6 limits less 0.02 m / rad.
+/// MPPI-IBVS CASE #0 with params (default: Table I), seed 1, paper camera;
+/// with joint_term, the joint-limit term on the legacy Afma6 limits less
+/// 0.02 m / rad.
 template <class Controller>
-Status configure_ibvs_case0(Controller& c, const Target& target, bool joint_term = false) {
+Status configure_ibvs_case0(Controller& c, const Target& target, bool joint_term = false,
+                            const mppi::MppiParams& params = mppi::paper_params()) {
   const auto cam = CameraIntrinsics<float>::paper();
   mppi::IbvsModel m;
   m.l_case = InteractionCase::kCurrent;
@@ -42,7 +53,13 @@ Status configure_ibvs_case0(Controller& c, const Target& target, bool joint_term
   m.set_target(target_of(target));
   m.joint_limits = joint_term;
   m.set_joint_bounds(afma6::JointLimits<double>::legacy(), 0.02);
-  return c.configure(mppi::paper_params(), m, cam);
+  return c.configure(params, m, cam);
+}
+
+/// The board's configuration: the default profile with the joint-limit term.
+template <class Controller>
+Status configure_ibvs_default(Controller& c, const Target& target) {
+  return configure_ibvs_case0(c, target, true, mppi::MppiParams{});
 }
 
 /// The joint-term configuration's constant joint reading [m, rad]: mid-range,

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# The ablation of the default profile (results/ablation.md): MPPI-IBVS CASE #0
+# on the campaign's poses 1-40 (90 s episodes, each pose its campaign seed),
+# at K = 2000 (Test 1's row) and K = 100 (Test 10's), with each mechanism of
+# the default profile turned off in turn, one turned on (the brake group), and
+# the paper profile. One JSON-line file per variant under results/ablation/
+# (resumable); then the table. Needs the host-release build. Usage:
+#   nice bash sim_host/scripts/run-ablation.sh [K2000|K100|all]
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+which=${1:-all}
+campaign=build/host-release/sim_host/mppi_vs_campaign
+out=results/ablation
+mkdir -p "$out"
+variants=(
+  "default|--profile default"
+  "no-ancillary|--profile default --ancillary 0"
+  "no-ess|--profile default --ess-target 0"
+  "no-antithetic|--profile default --no-antithetic"
+  "no-nominal|--profile default --no-keep-nominal"
+  "no-joint-term|--profile default --no-joint-limit-term"
+  "plus-brake|--profile default --brake 0.05"
+  "paper|--profile paper"
+)
+for size in K100 K2000; do
+  [ "$which" = all ] || [ "$which" = "$size" ] || continue
+  test=$([ "$size" = K100 ] && echo 10 || echo 1)
+  for v in "${variants[@]}"; do
+    name=${v%%|*}
+    flags=${v#*|}
+    "$campaign" --tests "$test" --poses 1-40 --extra "$flags" --out "$out/$size-$name.jsonl" --quiet
+  done
+done
+python3 sim_host/scripts/ablation_table.py "$out" > results/ablation.md
