@@ -153,17 +153,20 @@ class MppiCore {
   void draw_noise(GaussianLanes<kLanes>& g, int b, float (&du)[6][kLanes]) const {
     draw_block_noise(params_, layout_, sigma_, g, b, du);
   }
+  template <bool kSplit>
   void draw_controls(GaussianLanes<kLanes>& g, int b, int t, float (&v)[6][kLanes], float (&cc)[kLanes],
                      BlockSplit<kLanes>* split) const {
-    draw_block_controls(params_, layout_, sigma_, r_, {u_[t], anc_[t], kZeroControl}, g, b, v, cc, split);
+    draw_block_controls<kSplit>(params_, layout_, sigma_, r_, {u_[t], anc_[t], kZeroControl}, g, b, v, cc, split);
   }
 
   // Rolls the block out. total[l] receives S_k = dt * sum_t running cost; if
   // per_step is given (cost-to-go weighting), per_step[t][l] receives the
-  // step's own term; if split is, its sums. Whole-trajectory weighting stores
+  // step's own term; with kSplit, split receives its sums (a compile-time
+  // choice, so that the paper's rollout keeps its loops). Whole-trajectory weighting stores
   // nothing per step. The cost at x_t+1 comes before the step out of it, so
   // that a model may fuse the two (ModelFusesCostAndStep); the noise is drawn
   // in step order.
+  template <bool kSplit>
   void simulate_block(const StateVector& x0, int b, float (*per_step)[kLanes], float (&total)[kLanes],
                       BlockSplit<kLanes>* split) const {
     GaussianLanes<kLanes> g;
@@ -178,7 +181,7 @@ class MppiCore {
     // one call site each, so that the inlined model code is not duplicated.
     for (int t = 0; t <= T; ++t) {
       const bool has_cost = t > 0, has_step = t < T;
-      if (has_step) draw_controls(g, b, t, v, cc[t & 1], split);
+      if (has_step) draw_controls<kSplit>(g, b, t, v, cc[t & 1], split);
       alignas(64) float q[kLanes] = {};  // written when has_cost; zeroed for GCC's flow analysis
       if constexpr (ModelFusesCostAndStep<Model>::value) {
         if (has_cost && has_step) {
@@ -198,7 +201,7 @@ class MppiCore {
         total[l] += c;
         if (per_step) per_step[t - 1][l] = c;
       }
-      if (split)
+      if constexpr (kSplit)
         for (int l = 0; l < kLanes; ++l) {
           split->state[l] += params_.dt * q[l];
           split->control[l] += params_.dt * cc[(t - 1) & 1][l];
@@ -211,7 +214,10 @@ class MppiCore {
     const bool split_costs = params_.ess_fraction > 0.0f || layout_.mixed();
     alignas(64) float total[kLanes];
     BlockSplit<kLanes> split;
-    simulate_block(x0, b, ctg ? scratch_[w] : nullptr, total, split_costs ? &split : nullptr);
+    if (split_costs)
+      simulate_block<true>(x0, b, nullptr, total, &split);  // whole-trajectory weighting (validate())
+    else
+      simulate_block<false>(x0, b, ctg ? scratch_[w] : nullptr, total, nullptr);
     for (int l = 0; l < kLanes && b * kLanes + l < K; ++l) {
       const int k = b * kLanes + l;
       cost_[k] = finite_or_inf(total[l]);
@@ -259,7 +265,7 @@ class MppiCore {
     float(&c)[T][kLanes] = scratch_[w];
     if (params_.weighting == Weighting::kCostToGo) {
       alignas(64) float total[kLanes];
-      simulate_block(x0, b, c, total, nullptr);  // the same rollout again: the same bits
+      simulate_block<false>(x0, b, c, total, nullptr);  // the same rollout again: the same bits
       cost_to_go<T, kLanes>(c);
     }
     GaussianLanes<kLanes> g;

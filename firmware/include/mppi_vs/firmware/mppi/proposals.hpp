@@ -25,6 +25,7 @@
 #include "mppi_vs/firmware/mppi/params.hpp"
 #include "mppi_vs/firmware/mppi/weights.hpp"
 #include "mppi_vs/firmware/saturation.hpp"
+#include "mppi_vs/model/lane_math.hpp"
 
 namespace mppi_vs::mppi {
 
@@ -129,8 +130,8 @@ struct BlockSplit {
 
   /// Step t of a block of group i: its perturbations du and each group's mean
   /// M_j,t (plan, ancillary, brake); r = diag R.
-  void add_cross_terms(const GroupLayout& layout, int i, const float* const (&means)[kMaxGroups], const float (&r)[6],
-                       const float (&du)[6][L]) {
+  MPPI_VS_LANE_INLINE void add_cross_terms(const GroupLayout& layout, int i, const float* const (&means)[kMaxGroups],
+                                           const float (&r)[6], const float (&du)[6][L]) {
     for (int o = 0; o < kMaxGroups; ++o) {
       if (o == i || layout.alpha[o] <= 0.0f) continue;
       for (int j = 0; j < 6; ++j) {

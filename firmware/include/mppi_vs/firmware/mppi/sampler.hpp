@@ -8,6 +8,7 @@
 #include "mppi_vs/firmware/mppi/gaussian.hpp"
 #include "mppi_vs/firmware/mppi/params.hpp"
 #include "mppi_vs/firmware/mppi/proposals.hpp"
+#include "mppi_vs/model/lane_math.hpp"
 
 namespace mppi_vs::mppi {
 
@@ -15,9 +16,12 @@ namespace mppi_vs::mppi {
 /// lane 0 of each group's first block stays at du = 0 if the nominal sample
 /// is kept, and with antithetic pairs every odd lane mirrors the lane before
 /// it (its own stream is drawn, unused).
+// Forced inline on SIMD targets (lane_math.hpp): called out of line, the
+// rollout's noise and controls lose their fusion with the lane loops (the
+// 2000 x 175 step took 1.4x as long).
 template <int L>
-void draw_block_noise(const MppiParams& p, const GroupLayout& layout, const float (&sigma)[6], GaussianLanes<L>& g,
-                      int b, float (&du)[6][L]) {
+MPPI_VS_LANE_INLINE void draw_block_noise(const MppiParams& p, const GroupLayout& layout, const float (&sigma)[6],
+                                          GaussianLanes<L>& g, int b, float (&du)[6][L]) {
   alignas(64) float z[6][L];
   g.next_pair(z[0], z[1]);
   g.next_pair(z[2], z[3]);
@@ -33,11 +37,13 @@ void draw_block_noise(const MppiParams& p, const GroupLayout& layout, const floa
 
 /// The controls of block b at one step, v = g(M + du) with M = means[group]
 /// (plan, ancillary, brake), and the control cost cc of du with nu and
-/// R = lambda/2 inv(Sigma) (r = diag R); with split, the mixture's cross terms.
-template <int L>
-void draw_block_controls(const MppiParams& p, const GroupLayout& layout, const float (&sigma)[6], const float (&r)[6],
-                         const float* const (&means)[kMaxGroups], GaussianLanes<L>& g, int b, float (&v)[6][L],
-                         float (&cc)[L], BlockSplit<L>* split) {
+/// R = lambda/2 inv(Sigma) (r = diag R); with kSplit, the mixture's cross
+/// terms into split.
+template <bool kSplit, int L>
+MPPI_VS_LANE_INLINE void draw_block_controls(const MppiParams& p, const GroupLayout& layout, const float (&sigma)[6],
+                                             const float (&r)[6], const float* const (&means)[kMaxGroups],
+                                             GaussianLanes<L>& g, int b, float (&v)[6][L], float (&cc)[L],
+                                             BlockSplit<L>* split) {
   alignas(64) float du[6][L];
   draw_block_noise(p, layout, sigma, g, b, du);
   const int group = layout.group_of_block(b);
@@ -52,7 +58,8 @@ void draw_block_controls(const MppiParams& p, const GroupLayout& layout, const f
       cc[l] += rj * (k_quad * du[j][l] * du[j][l] + u * du[j][l] + 0.5f * u * u);
     }
   }
-  if (split && layout.mixed()) split->add_cross_terms(layout, group, means, r, du);
+  if constexpr (kSplit)
+    if (layout.mixed()) split->add_cross_terms(layout, group, means, r, du);
 }
 
 }  // namespace mppi_vs::mppi
