@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# results/default-table.md from the JSON lines of results/campaign-default/
+# (run-default-campaign.sh) and C-IBVS's rows of Table II.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+campaign=build/host-release/sim_host/mppi_vs_campaign
+tests=sim_host/data/campaign/tests-default.csv
+out=results/campaign-default
+tmp=$(mktemp)
+fresh=$(mktemp)
+trap 'rm -f "$tmp" "$fresh"' EXIT
+files=$(ls "$out"/test*.jsonl "$out"/board.jsonl 2>/dev/null || true)
+"$campaign" --merge --tests-file "$tests" --report "$tmp" $files results/campaign/test06.jsonl results/campaign/test13.jsonl
+{
+  echo "# The default profile on the campaign's poses"
+  echo
+  echo "MPPI rows: \`--profile default\` (README, \"Profiles\": Table I plus the ancillary C-IBVS"
+  echo "proposal, the adaptive temperature, antithetic pairs, noise-free samples and the"
+  echo "joint-limit term), on the 120 poses and seeds of Table II (\`results/paper-table.md\`"
+  echo "runs the same rows under \`--profile paper\`). C-IBVS rows 6 and 13 are Table II's own"
+  echo "files; rows 29 and 30 have no counterpart in the paper. Made by"
+  echo "\`sim_host/scripts/run-default-campaign.sh\`; what each mechanism buys is in"
+  echo "\`results/ablation.md\`."
+  echo
+  sed '1,2d' "$tmp"
+  if [ -s "$out/fresh60-test01.jsonl" ]; then
+    echo
+    echo "## Test 1 on 60 fresh poses"
+    echo
+    echo "\`sim_host/data/campaign/poses-fresh60.csv\`: \`mppi_vs_gen_poses --seed 60613\`, a seed chosen"
+    echo "before any run used it, the first 60 poses that are not the paper's pinned tasks."
+    echo
+    "$campaign" --merge --tests-file "$tests" --tests 1 --report "$fresh" "$out/fresh60-test01.jsonl" >/dev/null
+    grep -E '^\| (#|---|1 )' "$fresh"
+  fi
+} >results/default-table.md
+echo "wrote results/default-table.md"
