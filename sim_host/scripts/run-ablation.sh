@@ -22,13 +22,22 @@ variants=(
   "plus-brake|--profile default --brake 0.05"
   "paper|--profile paper"
 )
+# Poses 1-40 of a campaign file (the same episodes: the same flags and seeds).
+first40() { python3 -c 'import json,sys
+for l in open(sys.argv[1]):
+    if l.strip() and json.loads(l)["pose"] <= 40: sys.stdout.write(l)' "$1" >"$2"; }
 for size in K100 K2000; do
   [ "$which" = all ] || [ "$which" = "$size" ] || continue
   test=$([ "$size" = K100 ] && echo 10 || echo 1)
   for v in "${variants[@]}"; do
     name=${v%%|*}
     flags=${v#*|}
-    "$campaign" --tests "$test" --poses 1-40 --extra "$flags" --out "$out/$size-$name.jsonl" --quiet
+    # The default and paper rows are Test 1 / 10's own episodes in the default and Table II campaigns.
+    case $name in
+      default) first40 "results/campaign-default/test$(printf %02d "$test").jsonl" "$out/$size-$name.jsonl" ;;
+      paper) first40 "results/campaign/test$(printf %02d "$test").jsonl" "$out/$size-$name.jsonl" ;;
+      *) "$campaign" --tests "$test" --poses 1-40 --extra "$flags" --out "$out/$size-$name.jsonl" --quiet ;;
+    esac
   done
 done
 python3 sim_host/scripts/ablation_table.py "$out" > results/ablation.md

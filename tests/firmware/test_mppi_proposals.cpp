@@ -93,7 +93,7 @@ namespace {
 // The reference's ancillary sequence: C-IBVS CASE #0 rolled out in the
 // reference dynamics, with Eigen's complete orthogonal decomposition for the
 // pseudo-inverse (the core: the normal equations in float).
-test::ReferenceMppi::Ancillary reference_cibvs(test::ReferenceMppi::Dynamics f, double dt) {
+test::ReferenceMppi::Ancillary reference_cibvs(const test::ReferenceMppi::Dynamics& f, double dt) {
   const VisualTarget<double> target = make_target(kGoal, paper_object_points<double>(), kCam);
   return [f, dt, target](const Eigen::VectorXd& x0) {
     Eigen::MatrixXd u(kT, 6);

@@ -81,7 +81,9 @@ inline bool make_group_layout(int samples, int lanes, float ancillary_fraction, 
   const int blocks = (samples + lanes - 1) / lanes;
   auto blocks_of = [blocks](float f) {
     if (!(f > 0.0f)) return 0;
-    const int n = static_cast<int>(f * static_cast<float>(blocks) + 0.5f);
+    const float x = f * static_cast<float>(blocks);  // >= 0: round half up, explicitly
+    int n = static_cast<int>(x);
+    if (x - static_cast<float>(n) >= 0.5f) ++n;
     return n < 1 ? 1 : n;
   };
   const int n_anc = has_ancillary ? blocks_of(ancillary_fraction) : 0;
