@@ -7,6 +7,7 @@
 #include <limits>
 #include <utility>
 
+#include "closed_loop.hpp"
 #include "mppi_reference.hpp"
 #include "mppi_vs/firmware/mppi/controller.hpp"
 #include "mppi_vs/firmware/mppi/ibvs_model.hpp"
@@ -186,30 +187,9 @@ template <class Executor>
 std::vector<Vec6<float>> closed_loop(int steps, Executor& ex, std::uint64_t seed = 7) {
   MppiParams p = paper_params();
   p.seed = seed;
-  MppiController<IbvsModel, kK, kT, 4> c;
-  EXPECT_EQ(c.configure(p, ibvs_model(InteractionCase::kCurrent), CameraIntrinsics<float>::paper()), Status::kOk);
-  Pose<double> oMc = kStart;
-  EXPECT_EQ(c.reset(test::frame_at(oMc)), Status::kOk);
-  std::vector<Vec6<float>> out;
-  for (int k = 0; k < steps; ++k) {
-    Vec6<float> v;
-    EXPECT_EQ(c.step(test::frame_at(oMc), v, ex), Status::kOk);
-    out.push_back(v);
-    const Vec6<float> applied = saturate_twist_scaled<float>(v, 0.2f, 0.7f);
-    oMc = oMc * se3_exp<double>(applied.cast<double>(), 0.02);
-    c.observe_applied_twist(applied);
-  }
-  return out;
+  return test::ibvs_closed_loop<kK, kT>(steps, ex, p, kStart, kGoal);
 }
-
-bool bit_identical(const std::vector<Vec6<float>>& a, const std::vector<Vec6<float>>& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t k = 0; k < a.size(); ++k)
-    // The bits themselves, on purpose: -0 vs +0 or two NaNs must count as different.
-    if (std::memcmp(a[k].data(), b[k].data(), sizeof(float) * 6) != 0)  // NOLINT(bugprone-suspicious-memory-comparison)
-      return false;
-  return true;
-}
+using test::bit_identical;
 }  // namespace
 
 TEST(MppiDeterminism, SameSeedSameBitsOverAnEpisode) {
