@@ -20,6 +20,8 @@ WHAT = {
 
 def row(path):
     lines = [json.loads(l) for l in path.read_text().splitlines() if l.strip()]
+    if len(lines) < 40:
+        return f"{len(lines)} (incomplete: rerun run-ablation.sh, it resumes) | - | - | - | - | -"
     ok = [l for l in lines if l["success"]]
     times = [l["convergence_time_s"] for l in ok if l["convergence_time_s"] is not None]
     count = {k: sum(1 for l in lines if l["failure"] == k) for k in ("r_lm", "p_out", "r_jl")}

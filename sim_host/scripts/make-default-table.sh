@@ -31,7 +31,7 @@ files=$(ls "$out"/test*.jsonl "$out"/board.jsonl 2>/dev/null || true)
     echo "before any run used it, the first 60 poses that are not the paper's pinned tasks."
     echo
     "$campaign" --merge --tests-file "$tests" --tests 1 --report "$fresh" "$out/fresh60-test01.jsonl" >/dev/null
-    grep -E '^\| (#|---|1 )' "$fresh"
+    awk '/^\| # \| test/ { on = 1 } on && !/^\|/ { exit } on' "$fresh"
   fi
 } >results/default-table.md
 echo "wrote results/default-table.md"
