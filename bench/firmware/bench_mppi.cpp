@@ -52,11 +52,11 @@ template <>
 IbvsJointTermModel make_model<IbvsJointTermModel>() {
   IbvsJointTermModel m;
   static_cast<mppi::IbvsModel&>(m) = make_model<mppi::IbvsModel>();
-  m.joint_limits = true;
+  m.joints.enabled = true;
   const auto limits = afma6::JointLimits<double>::legacy();
   const afma6::Joints<double> q = 0.5 * (limits.q_min + limits.q_max);
-  m.set_joint_bounds(limits, 0.02);
-  m.set_joints(q.cast<float>(), afma6::qdot_of_camera_twist(q).cast<float>());
+  m.joints.set_bounds(limits, 0.02);
+  m.joints.set_joints(q.cast<float>(), afma6::qdot_of_camera_twist(q).cast<float>());
   return m;
 }
 template <>

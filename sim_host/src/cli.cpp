@@ -182,7 +182,8 @@ void add_mppi_handlers(std::map<std::string, Handler>& h) {
   // Each switch of the profiles, on and off.
   const std::pair<const char*, bool MppiSpec::*> switches[] = {{"keep-nominal", &MppiSpec::keep_nominal_sample},
                                                                {"joint-limit-term", &MppiSpec::joint_limit_term},
-                                                               {"antithetic", &MppiSpec::antithetic}};
+                                                               {"antithetic", &MppiSpec::antithetic},
+                                                               {"image-term", &MppiSpec::image_term}};
   for (const auto& [name, member] : switches) {
     h[std::string("--") + name] = [member = member](Args&, CliOptions& o) {
       o.spec.mppi.*member = true;

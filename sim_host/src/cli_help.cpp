@@ -48,7 +48,7 @@ Faults of the feature path (none by default):
 MPPI (defaults: --profile default):
   --profile default|paper
                       default: the project's recommendation, Table I plus
-                      --antithetic --keep-nominal --joint-limit-term
+                      --antithetic --keep-nominal --joint-limit-term --image-term
                       --ess-target 0.1 --ancillary 0.25, each beyond the
                       paper; paper: Table I as printed (none of those), which
                       reproduces the paper's Table II. Applied before every
@@ -84,10 +84,15 @@ MPPI (defaults: --profile default):
   --antithetic, --no-antithetic
                       draw the samples in antithetic pairs (du, -du)
   --joint-limit-term, --no-joint-limit-term
-                      MPPI-IBVS: add 1e7 per step to a sample whose predicted
+                      every MPPI scheme: add 1e7 per step to a sample whose predicted
                       joints leave the Afma6 limits less 0.02 m / rad (joints
                       predicted by the twist-to-joint-rate map at the measured
                       joints; the paper proposes it, its tests do not use it)
+  --image-term, --no-image-term
+                      MPPI-3DVS and MPPI-PBVS eq. 18: add 1e7 per step to a
+                      sample whose predicted points leave the image or go
+                      behind the camera (MPPI-IBVS's C1 on the 3D points; the
+                      paper's schemes do not have it)
   --ess-target G      adaptive temperature: each step, the weights' lambda at
                       which the effective sample size is G x the valid samples
                       (0: off, the fixed --lambda; default 0.1)

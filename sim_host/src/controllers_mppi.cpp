@@ -56,6 +56,12 @@ std::unique_ptr<HostController> build(const TaskSpec& spec, const Model& model, 
   return c;
 }
 
+// The joint-limit term of every scheme (--[no-]joint-limit-term, --joint-margin).
+void set_joint_term(const TaskSpec& spec, mppi::JointLimitTerm& joints) {
+  joints.enabled = spec.mppi.joint_limit_term;
+  joints.set_bounds(spec.robot.limits, spec.mppi.joint_margin);
+}
+
 template <class Model>
 std::unique_ptr<HostController> build_for_size(const TaskSpec& spec, const Model& model,
                                                const CameraIntrinsics<float>& cam_hat, std::string* error) {
@@ -96,14 +102,16 @@ std::unique_ptr<HostController> make_mppi_controller(const TaskSpec& spec, const
       m.l_case = spec.l_case;
       m.cam_hat = cam_hat;
       m.z_max = static_cast<float>(spec.mppi.z_max);
-      m.joint_limits = spec.mppi.joint_limit_term;
-      m.set_joint_bounds(spec.robot.limits, spec.mppi.joint_margin);
+      set_joint_term(spec, m.joints);
       m.ancillary.gain = static_cast<float>(spec.mppi.ancillary_gain);
       m.set_target(target);
       return build_for_size(spec, m, cam_hat, error);
     }
     case Scheme::kMppi3dvs: {
       mppi::Dvs3dModel m;
+      set_joint_term(spec, m.joints);
+      m.image_term = spec.mppi.image_term;
+      m.cam_hat = cam_hat;
       m.ancillary.gain = static_cast<float>(spec.mppi.ancillary_gain);
       m.set_target(target);
       return build_for_size(spec, m, cam_hat, error);
@@ -113,18 +121,22 @@ std::unique_ptr<HostController> make_mppi_controller(const TaskSpec& spec, const
   switch (spec.mppi.visibility) {
     case mppi::PbvsVisibility::kEq17: {
       mppi::PbvsModel<mppi::PbvsVisibility::kEq17> m;
+      set_joint_term(spec, m.joints);
       m.ancillary.gain = static_cast<float>(spec.mppi.ancillary_gain);
       m.set_target(target, cam_hat);
       return build_for_size(spec, m, cam_hat, error);
     }
     case mppi::PbvsVisibility::kEq18: {
       mppi::PbvsModel<mppi::PbvsVisibility::kEq18> m;
+      set_joint_term(spec, m.joints);
+      m.image_term = spec.mppi.image_term;
       m.ancillary.gain = static_cast<float>(spec.mppi.ancillary_gain);
       m.set_target(target, cam_hat);
       return build_for_size(spec, m, cam_hat, error);
     }
     default: {
       mppi::PbvsModel<mppi::PbvsVisibility::kNone> m;
+      set_joint_term(spec, m.joints);
       m.ancillary.gain = static_cast<float>(spec.mppi.ancillary_gain);
       m.set_target(target, cam_hat);
       return build_for_size(spec, m, cam_hat, error);

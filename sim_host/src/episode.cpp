@@ -50,6 +50,7 @@ void apply_profile(Profile profile, MppiSpec& m) {
   m.keep_nominal_sample = !paper && d.keep_nominal_sample;
   m.antithetic = !paper && d.antithetic;
   m.joint_limit_term = !paper && d.joint_limit_term;
+  m.image_term = !paper && d.image_term;
   m.ess_fraction = paper ? 0.0 : d.ess_fraction;
   m.lambda_min = d.lambda_min;
   m.lambda_max = d.lambda_max;

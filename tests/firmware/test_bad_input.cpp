@@ -207,8 +207,8 @@ TEST(BadInput, JointReadingsThroughTheEncoderPortGiveTheirStatusAndAZeroCommand)
   for (const bool on : {true, false}) {
     JointRig rig;
     IbvsModel m = model();
-    m.joint_limits = on;
-    m.set_joint_bounds(limits, 0.02);
+    m.joints.enabled = on;
+    m.joints.set_bounds(limits, 0.02);
     ASSERT_EQ(rig.controller.configure(bounded_params(), m, CameraIntrinsics<float>::paper()), Status::kOk);
     LoopTick<float> tick = rig.tick_with(nullptr);  // the encoders have said nothing yet
     EXPECT_EQ(tick.status, Status::kNoJointReading) << on;
@@ -243,8 +243,8 @@ TEST(BadInput, JointTermStepsNeedAGoodJointReading) {
   for (const bool on : {true, false}) {
     Controller c;
     IbvsModel m = model();
-    m.joint_limits = on;
-    m.set_joint_bounds(limits, 0.02);
+    m.joints.enabled = on;
+    m.joints.set_bounds(limits, 0.02);
     ASSERT_EQ(c.configure(bounded_params(), m, CameraIntrinsics<float>::paper()), Status::kOk);
     const FeatureFrame<float> f = test::frame_at(kStart);
     ASSERT_EQ(c.reset(f), Status::kOk);

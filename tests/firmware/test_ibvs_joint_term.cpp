@@ -18,15 +18,15 @@ IbvsModel model_with_joints(bool on) {
   IbvsModel m;
   m.cam_hat = CameraIntrinsics<float>::paper();
   m.set_target(make_target(paper_desired_pose_1<float>(), paper_object_points<float>(), m.cam_hat));
-  m.joint_limits = on;
-  m.set_joint_bounds(afma6::JointLimits<float>::legacy(), 0.02f);
+  m.joints.enabled = on;
+  m.joints.set_bounds(afma6::JointLimits<float>::legacy(), 0.02f);
   Vec6<float> q;
   Mat6<float> map = Mat6<float>::Identity();  // a map with a known answer: q_dot = v
   map(0, 5) = 0.5f;                           // and one coupling term
-  for (int j = 0; j < 6; ++j) q(j) = 0.5f * (m.q_lo[j] + m.q_hi[j]);
-  q(0) = m.q_hi[0] - 0.001f;
-  q(4) = m.q_lo[4] + 0.001f;
-  m.set_joints(q, map);
+  for (int j = 0; j < 6; ++j) q(j) = 0.5f * (m.joints.q_lo[j] + m.joints.q_hi[j]);
+  q(0) = m.joints.q_hi[0] - 0.001f;
+  q(4) = m.joints.q_lo[4] + 0.001f;
+  m.joints.set_joints(q, map);
   return m;
 }
 
@@ -62,11 +62,11 @@ TEST(IbvsJointTerm, JointsFollowTheMapInClosedForm) {
   lane_velocities(v);
   m.step<kL>(x, v, kDt);
   const int j0 = IbvsModel::kJoint0;
-  EXPECT_FLOAT_EQ(x[j0 + 0][0], m.q_now[0]);
-  EXPECT_NEAR(x[j0 + 0][1], m.q_now[0] + (0.1f + 0.5f * 0.2f) * kDt, 1e-6f);
-  EXPECT_NEAR(x[j0 + 5][1], m.q_now[5] + 0.2f * kDt, 1e-6f);
-  EXPECT_NEAR(x[j0 + 0][2], m.q_now[0] - 0.1f * kDt, 1e-6f);
-  EXPECT_NEAR(x[j0 + 4][3], m.q_now[4] - 0.1f * kDt, 1e-6f);
+  EXPECT_FLOAT_EQ(x[j0 + 0][0], m.joints.q_now[0]);
+  EXPECT_NEAR(x[j0 + 0][1], m.joints.q_now[0] + (0.1f + 0.5f * 0.2f) * kDt, 1e-6f);
+  EXPECT_NEAR(x[j0 + 5][1], m.joints.q_now[5] + 0.2f * kDt, 1e-6f);
+  EXPECT_NEAR(x[j0 + 0][2], m.joints.q_now[0] - 0.1f * kDt, 1e-6f);
+  EXPECT_NEAR(x[j0 + 4][3], m.joints.q_now[4] - 0.1f * kDt, 1e-6f);
 }
 
 TEST(IbvsJointTerm, AStepBeyondTheBoundsCostsTheTermAndOnlyThat) {
@@ -80,7 +80,7 @@ TEST(IbvsJointTerm, AStepBeyondTheBoundsCostsTheTermAndOnlyThat) {
     for (int i = 0; i < IbvsModel::kJoint0; ++i)
       for (int l = 1; l < kL; ++l) x[i][l] = x[i][0];
     m.cost<kL>(x, q);
-    const float extra = on ? m.joint_limit_cost : 0.0f;
+    const float extra = on ? m.joints.cost : 0.0f;
     EXPECT_FLOAT_EQ(q[1] - q[0], extra) << "q0 beyond q_hi, term " << on;
     EXPECT_FLOAT_EQ(q[2] - q[0], 0.0f) << "q0 moving inside, term " << on;
     EXPECT_FLOAT_EQ(q[3] - q[0], extra) << "q4 beyond q_lo, term " << on;

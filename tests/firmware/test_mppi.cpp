@@ -47,8 +47,8 @@ double max_gap_against_reference(const Model& model, MppiParams p, test::Referen
   MppiCore<Model, kK, kT> core;
   EXPECT_EQ(core.configure(p, model), Status::kOk);
   test::ReferenceMppi ref(kK, kT, p, std::move(f), std::move(q));
-  float x0[Model::kStateDim];
-  for (int i = 0; i < Model::kStateDim; ++i) x0[i] = static_cast<float>(x0d(i));
+  float x0[Model::kStateDim] = {};  // the joint rows (term off) stay zero
+  for (int i = 0; i < static_cast<int>(x0d.size()); ++i) x0[i] = static_cast<float>(x0d(i));
   double gap = 0.0;
   for (int n = 0; n < 3; ++n) {
     Vec6<float> u;

@@ -205,7 +205,7 @@ TEST(AncillarySequence, StartsWithEachClassicalLawsCommand) {
   ASSERT_EQ(c_pbvs.step(f, want), Status::kOk);
   PbvsModel<PbvsVisibility::kEq17> mp;
   mp.set_target(target, CameraIntrinsics<float>::paper());
-  float xp[6];
+  float xp[PbvsModel<PbvsVisibility::kEq17>::kStateDim];
   mp.make_state(f, Z, xp);
   mp.ancillary_sequence<kT>(xp, 0.02f, u);
   EXPECT_LT(gap(want), 1e-4);
@@ -220,9 +220,10 @@ TEST(AncillarySequence, PbvsErrorDecaysAtTheGainsExponentialRate) {
   m.set_target(test::target_at(kGoal), CameraIntrinsics<float>::paper());
   constexpr int kSteps = 175;
   static float u[kSteps][6];
-  float x[6][1], x0[6];
+  constexpr int kD = PbvsModel<PbvsVisibility::kNone>::kStateDim;
+  float x[kD][1], x0[kD];
   m.make_state(f, {}, x0);
-  for (int i = 0; i < 6; ++i) x[i][0] = x0[i];
+  for (int i = 0; i < kD; ++i) x[i][0] = x0[i];
   m.ancillary_sequence<kSteps>(x0, 0.02f, u);
   for (int t = 0; t < kSteps; ++t) {
     float v[6][1];

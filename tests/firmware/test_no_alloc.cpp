@@ -108,9 +108,9 @@ TEST(NoAllocation, MppiLoopTickWithTheJointTermAndEncoder) {
   static Controller c;
   mppi::IbvsModel m;
   m.set_target(test::target_at(paper_desired_pose_1<double>()));
-  m.joint_limits = true;
+  m.joints.enabled = true;
   const auto limits = afma6::JointLimits<double>::legacy();
-  m.set_joint_bounds(limits, 0.02);
+  m.joints.set_bounds(limits, 0.02);
   ASSERT_EQ(c.configure(mppi::MppiParams{}, m, CameraIntrinsics<float>::paper()), Status::kOk);
   FakeClock clock;
   platform::MailboxFeatureSensor<float> sensor;

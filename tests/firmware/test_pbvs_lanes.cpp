@@ -114,7 +114,7 @@ TEST(PbvsLanes, Eq17CostGivesTheScalarBits) {
   std::mt19937 gen(6);
   int at_cap = 0, total = 0, behind = 0;
   for (int trial = 0; trial < 200; ++trial) {
-    float x[6][kL], v[6][kL], q[kL];
+    float x[PbvsModel<PbvsVisibility::kEq17>::kStateDim][kL], v[6][kL], q[kL];
     random_lanes(gen, x, v);
     m.cost<kL>(x, q);
     for (int l = 0; l < kL; ++l) {

@@ -43,10 +43,13 @@ struct MppiSpec {
   mppi::Weighting weighting = mppi::Weighting::kWholeTrajectory;
   bool keep_nominal_sample = true;
   bool antithetic = true;
-  /// MPPI-IBVS only: the joint-limit term (ibvs_model.hpp), with this margin
-  /// inside the robot's limits [m for q0..q2, rad for q3..q5].
+  /// Every MPPI scheme: the joint-limit term (mppi/joint_term.hpp), with this
+  /// margin inside the robot's limits [m for q0..q2, rad for q3..q5].
   bool joint_limit_term = true;
   double joint_margin = 0.02;
+  /// MPPI-3DVS and MPPI-PBVS eq. 18: the image term on the predicted points
+  /// (mppi::add_image_term), which the paper's schemes do not have.
+  bool image_term = true;
   mppi::Smoothing smoothing = mppi::Smoothing::kSavitzkyGolay9;  ///< default: smoothed (smoothing.hpp)
   /// Adaptive temperature (mppi/temperature.hpp): target ESS share, 0 = off.
   double ess_fraction = 0.1;

@@ -3,24 +3,13 @@
 // first frame, step per frame, observe_applied_twist from odometry).
 #pragma once
 
-#include <type_traits>
-#include <utility>
-
 #include "mppi_vs/firmware/depth_estimator.hpp"
 #include "mppi_vs/firmware/feature_frame.hpp"
 #include "mppi_vs/firmware/mppi/core.hpp"
+#include "mppi_vs/firmware/mppi/model_traits.hpp"
 #include "mppi_vs/model/afma6.hpp"
 
 namespace mppi_vs::mppi {
-
-namespace detail {
-/// Whether a model has the joint-limit term (IbvsModel's joint_limits, q_lo, q_hi, kNoReading).
-template <class M, class = void>
-struct HasJointTerm : std::false_type {};
-template <class M>
-struct HasJointTerm<M, std::void_t<decltype(M::kNoReading), decltype(std::declval<const M&>().joint_limits)>>
-    : std::true_type {};
-}  // namespace detail
 
 template <class Model, int K, int T, int W = 1>
 class MppiController {
@@ -75,40 +64,18 @@ class MppiController {
     if (initialized_) depth_.propagate(v_applied, last_uv_, cam_hat_, core_.params().dt);
   }
 
-  /// For a model with a joint term (IbvsModel): the joints q [m, rad] read
-  /// this period (the encoders), before step(). Computes the twist-to-joint-
-  /// rate map q_dot = pinv(eJe(q)) eVc v_c there in double (the Cortex-M7's
-  /// FPU has double) and hands q and the map, rounded to float, to the model.
-  /// kOk and nothing done when the term is off or the model has none (so
-  /// that one control loop serves every scheme). A non-finite q
-  /// (kNonFiniteInput) or one more than kJointSlack beyond the term's bounds
-  /// (kJointOutOfRange: an encoder error) leaves NaN joints in the model, so
-  /// the next step() is refused (zero velocity) until a good reading comes.
-  /// The discarded branch is not instantiated (the condition depends on
-  /// Model), so the explicit instantiations for other models compile.
+  /// The joints q [m, rad] the encoders read this period, before step(), for
+  /// a model with a joint-limit term (model_traits.hpp; its status, e.g.
+  /// kJointOutOfRange, refuses the next step); kOk for a model without one,
+  /// so that one control loop serves every scheme.
   Status observe_joints(const afma6::Joints<double>& q) {
-    if constexpr (!detail::HasJointTerm<Model>::value) {
-      static_cast<void>(q);
-      return Status::kOk;
+    if constexpr (ModelHasJointTerm<Model>::value) {
+      return core_.model_inputs().observe_joints(q);
     } else {
-      const Model& m = core_.model();
-      if (!m.joint_limits) return Status::kOk;
-      Status s = q.allFinite() ? Status::kOk : Status::kNonFiniteInput;
-      for (int j = 0; j < 6 && s == Status::kOk; ++j)
-        if (!(q(j) >= static_cast<double>(m.q_lo[j]) - kJointSlack &&
-              q(j) <= static_cast<double>(m.q_hi[j]) + kJointSlack))
-          s = Status::kJointOutOfRange;
-      if (s != Status::kOk) {
-        core_.set_model_joints(Vec6<float>::Constant(Model::kNoReading), Mat6<float>::Zero());
-        return s;
-      }
-      core_.set_model_joints(q.cast<float>(), afma6::qdot_of_camera_twist<double>(q).cast<float>());
+      static_cast<void>(q);
       return Status::kOk;
     }
   }
-  /// How far beyond the joint term's bounds a reading may lie [m, rad]: the
-  /// bounds are the limits less a margin, and a robot on its limit is inside.
-  static constexpr double kJointSlack = 0.1;
 
   const Core& core() const { return core_; }
   const DepthEstimator<float>& depth() const { return depth_; }

@@ -113,11 +113,9 @@ class MppiCore {
   const SolveStats& stats() const { return stats_; }
   const MppiParams& params() const { return params_; }
   const Model& model() const { return model_; }
-  /// The model's per-period joint input (IbvsModel::set_joints; other models never instantiate it).
-  template <class M = Model>
-  void set_model_joints(const Vec6<float>& q, const Mat6<float>& qdot_map) {
-    model_.set_joints(q, qdot_map);
-  }
+  /// The model for its per-period inputs (the joints: observe_joints); what
+  /// configure() checked of it is not to be changed through this.
+  Model& model_inputs() { return model_; }
   /// The nominal control u_t [m/s, rad/s] (after the last shift).
   float control(int t, int j) const { return u_[t][j]; }
   std::uint64_t step_count() const { return step_; }

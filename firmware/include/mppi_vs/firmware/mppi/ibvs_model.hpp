@@ -2,11 +2,8 @@
 // the four image points in pixels, with the depths Z_i predicted by the 3D
 // point model (eq. 3), and the running cost q = q1 + q2:
 //   q1 = Q |s - s*|^2 [px^2], q2 = 1e7 C1 (a point outside the image or
-//   behind the camera) + 1e5 C2 (a depth beyond Z_max).
-// Optional (off by default, not in the paper's tests; its Sec. IV-C proposes
-// it): a joint-limit term, 1e7 per step with a joint beyond its limits less
-// a margin, the joints predicted by q_dot = M v_c with M = pinv(eJe) eVc
-// linearized at the joints measured this period.
+//   behind the camera) + 1e5 C2 (a depth beyond Z_max),
+// and optionally the joint-limit term (joint_term.hpp).
 // State per lane: u_i, v_i [px] at 2i, 2i+1, Z_i [m] at 8 + i, the joints
 // q_j [m, rad] at 12 + j.
 #pragma once
@@ -14,6 +11,7 @@
 #include <limits>
 
 #include "mppi_vs/firmware/classical.hpp"
+#include "mppi_vs/firmware/mppi/joint_term.hpp"
 #include "mppi_vs/firmware/mppi/proposals.hpp"
 #include "mppi_vs/model/afma6.hpp"
 #include "mppi_vs/model/pinv.hpp"
@@ -22,8 +20,7 @@ namespace mppi_vs::mppi {
 
 struct IbvsModel {
   static constexpr int kJoint0 = 3 * kNumPoints;  ///< index of q_0 in the state
-  static constexpr int kStateDim = kJoint0 + 6;
-  static constexpr float kNoReading = std::numeric_limits<float>::quiet_NaN();
+  static constexpr int kStateDim = kJoint0 + JointLimitTerm::kRows;
 
   InteractionCase l_case = InteractionCase::kCurrent;
   float q_weight = 2.5f;   ///< Q = q_weight I8 [1/px^2]
@@ -35,37 +32,15 @@ struct IbvsModel {
   float s_star[2 * kNumPoints] = {};     ///< desired pixels
   float z_star[kNumPoints] = {};         ///< desired depths [m]
   float l_star[2 * kNumPoints][6] = {};  ///< L(s*, Z*) for CASE #2 and #3
-  bool joint_limits = false;             ///< the joint-limit term
-  float joint_limit_cost = 1e7f;
-  float q_lo[6] = {}, q_hi[6] = {};  ///< joint bounds of the term (limits less the margin) [m, rad]
-  /// Joints measured this period [m, rad]; NaN until the first reading, so
-  /// that with the term on a step before observe_joints is refused.
-  float q_now[6] = {kNoReading, kNoReading, kNoReading, kNoReading, kNoReading, kNoReading};
-  float qdot_map[6][6] = {};  ///< q_dot = qdot_map v_c [m/s, rad/s] near q_now
+  JointLimitTerm joints;                 ///< the joint-limit term, off by default
   /// The ancillary law of the proposal groups (proposals.hpp): C-IBVS with
   /// this model's L_hat case, v = -gain pinv(L_hat) (s - s*).
   static constexpr bool kHasAncillary = true;
   AncillaryLaw ancillary;
 
-  /// The joint term's bounds: the limits less margin on each side [m, rad],
-  /// computed in T and rounded once to float.
-  template <class T>
-  void set_joint_bounds(const afma6::JointLimits<T>& limits, T margin) {
-    for (int j = 0; j < 6; ++j) {
-      q_lo[j] = static_cast<float>(limits.q_min(j) + margin);
-      q_hi[j] = static_cast<float>(limits.q_max(j) - margin);
-    }
-  }
-
-  /// The joints q measured this period [m, rad] and the twist-to-joint-rate
-  /// map there, q_dot = map v_c (afma6::qdot_of_camera_twist); used by the
-  /// joint-limit term only.
-  void set_joints(const Vec6<float>& q, const Mat6<float>& map) {
-    for (int j = 0; j < 6; ++j) {
-      q_now[j] = q(j);
-      for (int c = 0; c < 6; ++c) qdot_map[j][c] = map(j, c);
-    }
-  }
+  /// The encoders' joints this period (JointLimitTerm::observe).
+  static constexpr bool kHasJointTerm = true;
+  Status observe_joints(const afma6::Joints<double>& q) { return joints.observe(q); }
 
   /// Takes s*, Z* from the target and precomputes the constant L(s*, Z*).
   void set_target(const VisualTarget<float>& target) {
@@ -87,7 +62,7 @@ struct IbvsModel {
       x[2 * i + 1] = f.uv[i](1);
       x[2 * kNumPoints + i] = Z[i];
     }
-    for (int j = 0; j < 6; ++j) x[kJoint0 + j] = joint_limits ? q_now[j] : 0.0f;
+    joints.start<kJoint0>(x);
   }
 
   /// The C-IBVS law rolled out in this model from x0 over T steps of dt [s]:
@@ -108,13 +83,7 @@ struct IbvsModel {
       case InteractionCase::kDesired: step_case<InteractionCase::kDesired, L>(x, v, dt); break;
       default: step_case<InteractionCase::kMean, L>(x, v, dt); break;
     }
-    if (!joint_limits) return;
-    for (int j = 0; j < 6; ++j)
-      for (int l = 0; l < L; ++l) {
-        float rate = 0.0f;
-        for (int c = 0; c < 6; ++c) rate += qdot_map[j][c] * v[c][l];
-        x[kJoint0 + j][l] += rate * dt;
-      }
+    joints.step<kJoint0>(x, v, dt);
   }
 
   template <int L>
@@ -137,14 +106,7 @@ struct IbvsModel {
     const float c1 = visibility ? visibility_cost : 0.0f;
     for (int l = 0; l < L; ++l)
       q[l] = q_weight * sq[l] + (out[l] > 0.0f ? c1 : 0.0f) + (deep[l] > 0.0f ? z_max_cost : 0.0f);
-    if (!joint_limits) return;
-    alignas(64) float beyond[L] = {};
-    for (int j = 0; j < 6; ++j)
-      for (int l = 0; l < L; ++l) {
-        const float qj = x[kJoint0 + j][l];
-        beyond[l] = ((qj < q_lo[j]) | (qj > q_hi[j])) ? 1.0f : beyond[l];
-      }
-    for (int l = 0; l < L; ++l) q[l] += beyond[l] > 0.0f ? joint_limit_cost : 0.0f;
+    joints.add_cost<kJoint0>(x, q);
   }
 
  private:

@@ -13,6 +13,10 @@
 //   static constexpr bool kHasAncillary = true;
 //   template <int T> void ancillary_sequence(const float (&x0)[kStateDim], float dt,
 //                                            float (&u)[T][6]) const;
+// and optionally the joints measured each period, for a joint-limit term
+// (joint_term.hpp):
+//   static constexpr bool kHasJointTerm = true;
+//   Status observe_joints(const afma6::Joints<double>& q);
 #pragma once
 
 #include <type_traits>
@@ -30,5 +34,11 @@ template <class M, class = void>
 struct ModelHasAncillary : std::false_type {};
 template <class M>
 struct ModelHasAncillary<M, std::enable_if_t<M::kHasAncillary>> : std::true_type {};
+
+/// True for a model that declares kHasJointTerm = true.
+template <class M, class = void>
+struct ModelHasJointTerm : std::false_type {};
+template <class M>
+struct ModelHasJointTerm<M, std::enable_if_t<M::kHasJointTerm>> : std::true_type {};
 
 }  // namespace mppi_vs::mppi

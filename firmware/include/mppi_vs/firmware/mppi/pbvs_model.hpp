@@ -4,8 +4,10 @@
 //   eq. 17: q2 = beta sum_i (exp(-alpha (x_max - |x_i|)) + exp(-alpha (y_max - |y_i|)))
 //           on the normalized coordinates of the points predicted from s;
 //   eq. 18: the state augmented with the points in the camera frame (R^18),
-//           q = w1 |s_pbvs|^2 + w2 |P - P*|^2.
-// State per lane: t at 0..2, theta-u at 3..5, then (eq. 18) X_i, Y_i, Z_i.
+//           q = w1 |s_pbvs|^2 + w2 |P - P*|^2;
+// and optionally the joint-limit term (joint_term.hpp).
+// State per lane: t [m] at 0..2, theta-u [rad] at 3..5, then (eq. 18) X_i,
+// Y_i, Z_i [m], then the joints q_j [m, rad] from kJoint0 on.
 #pragma once
 
 #include "mppi_vs/firmware/mppi/dvs3d_model.hpp"
@@ -18,7 +20,8 @@ enum class PbvsVisibility : std::uint8_t { kNone = 0, kEq17 = 1, kEq18 = 2 };
 
 template <PbvsVisibility kVis>
 struct PbvsModel {
-  static constexpr int kStateDim = kVis == PbvsVisibility::kEq18 ? 6 + 3 * kNumPoints : 6;
+  static constexpr int kJoint0 = kVis == PbvsVisibility::kEq18 ? 6 + 3 * kNumPoints : 6;  ///< index of q_0
+  static constexpr int kStateDim = kJoint0 + JointLimitTerm::kRows;
 
   float q_weight = 35.0f;                                  ///< Q = q_weight I6 (w1 of eq. 18)
   float beta = 150.0f, alpha = 1e3f;                       ///< eq. 17
@@ -26,12 +29,23 @@ struct PbvsModel {
   float w2 = 150.0f;                                       ///< eq. 18
   float p_star[3 * kNumPoints] = {};                       ///< points in the desired camera frame [m]
   Pose<float> cdMo;                                        ///< desired object pose in the camera frame
+  JointLimitTerm joints;                                   ///< the joint-limit term, off by default
+  /// eq. 18 only: the image term on its points (add_image_term; not in the
+  /// paper), off by default, on the intrinsics set_target was given.
+  bool image_term = false;
+  float image_cost = 1e7f;
+  CameraIntrinsics<float> cam_hat;
 
-  void set_target(const VisualTarget<float>& target, const CameraIntrinsics<float>& cam_hat) {
+  /// The encoders' joints this period (JointLimitTerm::observe).
+  static constexpr bool kHasJointTerm = true;
+  Status observe_joints(const afma6::Joints<double>& q) { return joints.observe(q); }
+
+  void set_target(const VisualTarget<float>& target, const CameraIntrinsics<float>& cam) {
     for (int i = 0; i < kNumPoints; ++i)
       for (int c = 0; c < 3; ++c) p_star[3 * i + c] = target.cP[i](c);
-    x_max = 0.5f * cam_hat.width / cam_hat.fu;
-    y_max = 0.5f * cam_hat.height / cam_hat.fv;
+    cam_hat = cam;
+    x_max = 0.5f * cam.width / cam.fu;
+    y_max = 0.5f * cam.height / cam.fv;
     cdMo = target.cdMo;
   }
 
@@ -45,6 +59,7 @@ struct PbvsModel {
     if constexpr (kVis == PbvsVisibility::kEq18)
       for (int i = 0; i < kNumPoints; ++i)
         for (int c = 0; c < 3; ++c) x[6 + 3 * i + c] = f.cP[i](c);
+    joints.start<kJoint0>(x);
   }
 
   /// The ancillary law (proposals.hpp): C-PBVS, v = -gain c*R_c^T c*t_c,
@@ -77,6 +92,7 @@ struct PbvsModel {
       advance(x, l, R, L_tu, v, dt);
     }
     if constexpr (kVis == PbvsVisibility::kEq18) step_points(x, v, dt);
+    joints.step<kJoint0>(x, v, dt);
   }
 
   /// The running cost q(s) of each lane.
@@ -95,7 +111,9 @@ struct PbvsModel {
       float sq[L];
       points_squared_error<L>(rows, p_star, sq);
       for (int l = 0; l < L; ++l) q[l] += w2 * sq[l];
+      if (image_term) add_image_term<L>(rows, cam_hat, image_cost, q);
     }
+    joints.add_cost<kJoint0>(x, q);
   }
 
   /// cost(x, q) then step(x, v, dt), the same bits, with one rotation per lane (eq. 17).
@@ -109,6 +127,9 @@ struct PbvsModel {
       q[l] = quadratic(x, l) + beta * barrier(R, x[0][l], x[1][l], x[2][l]);
       advance(x, l, R, L_tu, v, dt);
     }
+    // The joints' cost at x before their step, as cost() then step() do.
+    joints.add_cost<kJoint0>(x, q);
+    joints.step<kJoint0>(x, v, dt);
   }
 
  private:

@@ -51,8 +51,8 @@ Status configure_ibvs_case0(Controller& c, const Target& target, bool joint_term
   m.l_case = InteractionCase::kCurrent;
   m.cam_hat = cam;
   m.set_target(target_of(target));
-  m.joint_limits = joint_term;
-  m.set_joint_bounds(afma6::JointLimits<double>::legacy(), 0.02);
+  m.joints.enabled = joint_term;
+  m.joints.set_bounds(afma6::JointLimits<double>::legacy(), 0.02);
   return c.configure(params, m, cam);
 }
 
