@@ -10,14 +10,16 @@ tmp=$(mktemp)
 fresh=$(mktemp)
 trap 'rm -f "$tmp" "$fresh"' EXIT
 files=$(ls "$out"/test*.jsonl "$out"/board.jsonl 2>/dev/null || true)
-"$campaign" --merge --tests-file "$tests" --report "$tmp" $files results/campaign/test06.jsonl results/campaign/test13.jsonl
+"$campaign" --merge --tests-file "$tests" --report "$tmp" $files results/campaign/test06.jsonl results/campaign/test13.jsonl \
+  results/campaign/test20.jsonl results/campaign/test22.jsonl results/campaign/test24.jsonl
 {
   echo "# The default profile on the campaign's poses"
   echo
-  echo "MPPI rows: \`--profile default\` (README, \"Profiles\": Table I plus the ancillary C-IBVS"
-  echo "proposal, the adaptive temperature, antithetic pairs, noise-free samples and the"
-  echo "joint-limit term), on the 120 poses and seeds of Table II (\`results/paper-table.md\`"
-  echo "runs the same rows under \`--profile paper\`). C-IBVS rows 6 and 13 are Table II's own"
+  echo "MPPI rows: \`--profile default\` (README, \"Profiles\": Table I plus the ancillary proposal"
+  echo "of the scheme's classical law, the adaptive temperature, antithetic pairs, noise-free"
+  echo "samples, the joint-limit term and, for MPPI-3DVS and MPPI-PBVS eq. 18, the image term),"
+  echo "on the 120 poses and seeds of Table II (\`results/paper-table.md\` runs the same rows"
+  echo "under \`--profile paper\`). The classical rows 6, 13, 20, 22 and 24 are Table II's own"
   echo "files; rows 29 and 30 have no counterpart in the paper. Made by"
   echo "\`sim_host/scripts/run-default-campaign.sh\`; what each mechanism buys is in"
   echo "\`results/ablation.md\`."

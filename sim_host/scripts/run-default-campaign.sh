@@ -17,7 +17,7 @@ for id in ${ids//,/ }; do
   case $id in
     29) file=board.jsonl ;;
     30) file=test30-c-ibvs.jsonl ;;
-    6 | 13) continue ;;  # C-IBVS at its defaults: Table II's files
+    6 | 13 | 20 | 22 | 24) continue ;;  # the classical laws at their defaults: Table II's files
     *) file=$(printf 'test%02d.jsonl' "$id") ;;
   esac
   "$campaign" --tests-file "$tests" --tests "$id" --extra "--profile default" --out "$out/$file" --quiet

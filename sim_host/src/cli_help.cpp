@@ -48,12 +48,12 @@ Faults of the feature path (none by default):
 MPPI (defaults: --profile default):
   --profile default|paper
                       default: the project's recommendation, Table I plus
-                      --antithetic --keep-nominal --joint-limit-term --image-term
-                      --ess-target 0.1 --ancillary 0.25, each beyond the
-                      paper; paper: Table I as printed (none of those), which
-                      reproduces the paper's Table II. Applied before every
-                      other flag, wherever it stands; the flags below
-                      override it
+                      --antithetic --keep-nominal --joint-limit-term
+                      --image-term --ess-target 0.1 --ancillary 0.25, each
+                      beyond the paper; paper: Table I as printed (none of
+                      those), which reproduces the paper's Table II. Applied
+                      before every other flag, wherever it stands; the flags
+                      below override it
   --samples K --horizon T
                       samples and horizon steps, one of the compiled
                       configurations (default 2000 175; see the error message
@@ -84,10 +84,11 @@ MPPI (defaults: --profile default):
   --antithetic, --no-antithetic
                       draw the samples in antithetic pairs (du, -du)
   --joint-limit-term, --no-joint-limit-term
-                      every MPPI scheme: add 1e7 per step to a sample whose predicted
-                      joints leave the Afma6 limits less 0.02 m / rad (joints
-                      predicted by the twist-to-joint-rate map at the measured
-                      joints; the paper proposes it, its tests do not use it)
+                      every MPPI scheme: add 1e7 per step to a sample whose
+                      predicted joints leave the Afma6 limits less 0.02 m /
+                      rad (joints predicted by the twist-to-joint-rate map at
+                      the measured joints; the paper proposes it, its tests
+                      do not use it)
   --image-term, --no-image-term
                       MPPI-3DVS and MPPI-PBVS eq. 18: add 1e7 per step to a
                       sample whose predicted points leave the image or go

@@ -9,8 +9,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
+#include "mppi_vs/sim/cli.hpp"
 #include "mppi_vs/sim/episode.hpp"
 #include "sim_test_support.hpp"
 
@@ -63,4 +65,30 @@ TEST(MppiDefault, IbvsConvergesOnTask113WithinThePapersTimeAndSettles) {
 
 TEST(MppiDefault, IbvsConvergesOnTask15OffTheJointLimitsAndSettles) {
   expect_settled_success(default_mppi(pose_from_paper(0.74, 0.29, -1.13, 38.69, -11.09, -95.65)), 60.0);
+}
+
+// The profiles through the campaign's flag parser: paper turns every mechanism
+// beyond Table I off, default turns them on; --profile applies first wherever
+// it stands (the last one wins), and a switch overrides it.
+TEST(Profiles, PaperTurnsEveryMechanismOffAndASwitchOverridesIt) {
+  const auto parse = [](const std::vector<std::string>& flags) {
+    CliOptions o;
+    std::string err;
+    EXPECT_TRUE(apply_task_flags(flags, o, err)) << err;
+    return o.spec.mppi;
+  };
+  const MppiSpec paper = parse({"--image-term", "--profile", "paper"});
+  EXPECT_TRUE(paper.image_term);  // the switch, although it stands first
+  EXPECT_FALSE(paper.joint_limit_term);
+  EXPECT_FALSE(paper.antithetic);
+  EXPECT_FALSE(paper.keep_nominal_sample);
+  EXPECT_EQ(paper.ess_fraction, 0.0);
+  EXPECT_EQ(paper.ancillary_fraction, 0.0);
+  const MppiSpec def = parse({"--profile", "paper", "--no-joint-limit-term", "--profile", "default"});
+  EXPECT_TRUE(def.image_term);
+  EXPECT_FALSE(def.joint_limit_term);
+  EXPECT_TRUE(def.antithetic);
+  EXPECT_TRUE(def.keep_nominal_sample);
+  EXPECT_GT(def.ess_fraction, 0.0);
+  EXPECT_GT(def.ancillary_fraction, 0.0);
 }
