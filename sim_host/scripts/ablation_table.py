@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""The ablation table (results/ablation.md) from results/ablation/SIZE-VARIANT.jsonl."""
+"""The ablation table (results/ablation.md) from results/ablation/SIZE-VARIANT.jsonl
+and TTEST-K100-VARIANT.jsonl, followed by the hand-written results/ablation/reading.md."""
 import json
 import statistics
 import sys
@@ -16,6 +17,15 @@ WHAT = {
     "plus-brake": "with a brake group as well (`--brake 0.05`)",
     "paper": "the paper profile (`--profile paper`: none of them)",
 }
+SCHEME_ORDER = ["default", "no-image-term", "no-joint-term", "no-ancillary", "paper"]
+SCHEME_WHAT = {
+    "default": "the default profile",
+    "no-image-term": "without the image term (`--no-image-term`)",
+    "no-joint-term": "without the joint-limit term (`--no-joint-limit-term`)",
+    "no-ancillary": "without the classical ancillary proposal (`--ancillary 0`)",
+    "paper": "the paper profile (`--profile paper`)",
+}
+SCHEMES = {19: "MPPI-3DVS, Pc1* (Test 19)", 21: "MPPI-3DVS, Pc2* (Test 21)", 28: "MPPI-PBVS eq. 18 (Test 28)"}
 
 
 def row(path):
@@ -44,6 +54,19 @@ def main():
             p = d / f"{size}-{v}.jsonl"
             print(f"| {WHAT[v]} | {row(p) if p.exists() else 'not run | - | - | - | - | -'} |")
         print()
+    print("## MPPI-3DVS and MPPI-PBVS at K = 100\n")
+    print("The same poses, K = 100, T = 175 (`--samples 100`), with the mechanisms these schemes")
+    print("use off in turn.\n")
+    print("| scheme | variant | n | successes | R_LM | P_out | R_JL | median conv. time [s] |")
+    print("|---|---|---|---|---|---|---|---|")
+    for test, scheme in SCHEMES.items():
+        for v in SCHEME_ORDER:
+            p = d / f"T{test}-K100-{v}.jsonl"
+            print(f"| {scheme} | {SCHEME_WHAT[v]} | {row(p) if p.exists() else 'not run | - | - | - | - | -'} |")
+    print()
+    reading = d / "reading.md"
+    if reading.exists():
+        print(reading.read_text().rstrip())
 
 
 if __name__ == "__main__":

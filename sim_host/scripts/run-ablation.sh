@@ -3,13 +3,16 @@
 # on the campaign's poses 1-40 (90 s episodes, each pose its campaign seed),
 # at K = 2000 (Test 1's row) and K = 100 (Test 10's), with each mechanism of
 # the default profile turned off in turn, one turned on (the brake group), and
-# the paper profile. One JSON-line file per variant under results/ablation/
-# (resumable); then the table. Needs the host-release build. Usage:
-#   nice bash sim_host/scripts/run-ablation.sh [K2000|K100|all]
+# the paper profile; and MPPI-3DVS (Tests 19, 21) and MPPI-PBVS eq. 18 (Test
+# 28) at K = 100 with their own mechanisms off in turn. One JSON-line file per
+# variant under results/ablation/ (resumable); then the table, with the
+# hand-written reading of results/ablation/reading.md. Needs the host-release
+# build. Usage:
+#   nice bash sim_host/scripts/run-ablation.sh [K2000|K100|schemes|all]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 which=${1:-all}
-campaign=build/host-release/sim_host/mppi_vs_campaign
+campaign=${CAMPAIGN:-build/host-release/sim_host/mppi_vs_campaign}
 out=results/ablation
 mkdir -p "$out"
 variants=(
@@ -40,4 +43,20 @@ for size in K100 K2000; do
     esac
   done
 done
+scheme_variants=(
+  "default|--profile default"
+  "no-image-term|--profile default --no-image-term"
+  "no-joint-term|--profile default --no-joint-limit-term"
+  "no-ancillary|--profile default --ancillary 0"
+  "paper|--profile paper"
+)
+if [ "$which" = all ] || [ "$which" = schemes ]; then
+  for test in 19 21 28; do
+    for v in "${scheme_variants[@]}"; do
+      name=${v%%|*}
+      "$campaign" --tests "$test" --poses 1-40 --extra "${v#*|} --samples 100 --horizon 175" \
+        --out "$out/T$test-K100-$name.jsonl" --quiet
+    done
+  done
+fi
 python3 sim_host/scripts/ablation_table.py "$out" > results/ablation.md

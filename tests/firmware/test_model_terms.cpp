@@ -21,8 +21,8 @@ using namespace mppi_vs::mppi;
 namespace {
 constexpr int kL = 4;  // lanes: 0 at rest, 1 drives q0 up, 2 drives q0 down, 3 drives q4 down
 constexpr float kDt = 0.02f;
-const Pose<double> kGoal = paper_desired_pose_1<double>();
-const Pose<double> kStart = pose_from_paper(0.05, -0.03, -0.9, 4.0, -3.0, 10.0);
+using test::kGoal;
+using test::kStart;
 
 std::uint32_t bits(float x) {
   std::uint32_t u;

@@ -25,8 +25,8 @@ using namespace mppi_vs::mppi;
 
 namespace {
 constexpr int kK = 64, kT = 20;
-const Pose<double> kGoal = paper_desired_pose_1<double>();
-const Pose<double> kStart = pose_from_paper(0.1, -0.05, -1.0, 5.0, -8.0, 30.0);
+using test::kGoal;
+using test::kStart;
 const auto kCam = CameraIntrinsics<double>::paper();
 
 IbvsModel ibvs_model() {

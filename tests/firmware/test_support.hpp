@@ -2,8 +2,14 @@
 #pragma once
 
 #include "mppi_vs/firmware/feature_frame.hpp"
+#include "mppi_vs/model/scene.hpp"
 
 namespace mppi_vs::test {
+
+/// The MPPI tests' task (oMc): the paper's desired pose Pc1* and a start
+/// about 0.27 m and 31 deg from it (t [m], theta-u [deg] as the paper writes).
+inline const Pose<double> kGoal = paper_desired_pose_1<double>();
+inline const Pose<double> kStart = pose_from_paper(0.1, -0.05, -1.0, 5.0, -8.0, 30.0);
 
 /// The frame the paper's camera measures at oMc, in float as on the board.
 inline FeatureFrame<float> frame_at(const Pose<double>& oMc) {

@@ -46,7 +46,6 @@ class MppiCore {
   static constexpr int kStateDim = Model::kStateDim;
   static constexpr int kSamples = K;
   static constexpr int kHorizon = T;
-  static constexpr int kMaxWorkers = W;
   static constexpr int kBlocks = (K + kLanes - 1) / kLanes;
   using StateVector = float[kStateDim];
 
@@ -118,7 +117,6 @@ class MppiCore {
   Model& model_inputs() { return model_; }
   /// The nominal control u_t [m/s, rad/s] (after the last shift).
   float control(int t, int j) const { return u_[t][j]; }
-  std::uint64_t step_count() const { return step_; }
 
  private:
   static float clamp(float x, float lo, float hi) { return x < lo ? lo : (x > hi ? hi : x); }
