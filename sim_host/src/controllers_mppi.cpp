@@ -110,8 +110,8 @@ std::unique_ptr<HostController> make_mppi_controller(const TaskSpec& spec, const
     case Scheme::kMppi3dvs: {
       mppi::Dvs3dModel m;
       set_joint_term(spec, m.joints);
-      m.image_term = spec.mppi.image_term;
-      m.cam_hat = cam_hat;
+      m.image.enabled = spec.mppi.image_term;
+      m.image.cam = cam_hat;
       m.ancillary.gain = static_cast<float>(spec.mppi.ancillary_gain);
       m.set_target(target);
       return build_for_size(spec, m, cam_hat, error);
@@ -129,7 +129,7 @@ std::unique_ptr<HostController> make_mppi_controller(const TaskSpec& spec, const
     case mppi::PbvsVisibility::kEq18: {
       mppi::PbvsModel<mppi::PbvsVisibility::kEq18> m;
       set_joint_term(spec, m.joints);
-      m.image_term = spec.mppi.image_term;
+      m.image.enabled = spec.mppi.image_term;
       m.ancillary.gain = static_cast<float>(spec.mppi.ancillary_gain);
       m.set_target(target, cam_hat);
       return build_for_size(spec, m, cam_hat, error);

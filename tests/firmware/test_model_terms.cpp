@@ -1,8 +1,8 @@
 // The terms every MPPI model can carry beyond the paper's costs: the joint-
-// limit term (joint_term.hpp) in MPPI-3DVS and the three MPPI-PBVS variants
-// (MPPI-IBVS's own tests are test_ibvs_joint_term.cpp), checked against a
-// closed form, and the image term on 3D points (add_image_term) against the
-// projection with a divide (CameraIntrinsics::project).
+// limit term (joint_term.hpp) in MPPI-IBVS, MPPI-3DVS and the three MPPI-PBVS
+// variants, the joints checked against a closed form (q += map v dt) and the
+// cost against the same model with the term off; and the image term on 3D
+// points (ImageTerm) against the projection with a divide.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -11,6 +11,7 @@
 
 #include "mppi_vs/firmware/mppi/controller.hpp"
 #include "mppi_vs/firmware/mppi/dvs3d_model.hpp"
+#include "mppi_vs/firmware/mppi/ibvs_model.hpp"
 #include "mppi_vs/firmware/mppi/pbvs_model.hpp"
 #include "mppi_vs/model/scene.hpp"
 #include "test_support.hpp"
@@ -33,10 +34,14 @@ std::uint32_t bits(float x) {
 template <class Model>
 Model model_with_joints(bool on) {
   Model m;
-  if constexpr (std::is_same_v<Model, Dvs3dModel>)
+  if constexpr (std::is_same_v<Model, IbvsModel>) {
+    m.cam_hat = CameraIntrinsics<float>::paper();
     m.set_target(test::target_at(kGoal));
-  else
+  } else if constexpr (std::is_same_v<Model, Dvs3dModel>) {
+    m.set_target(test::target_at(kGoal));
+  } else {
     m.set_target(test::target_at(kGoal), CameraIntrinsics<float>::paper());
+  }
   m.joints.enabled = on;
   m.joints.set_bounds(afma6::JointLimits<float>::legacy(), 0.02f);
   Vec6<float> q;
@@ -51,8 +56,11 @@ Model model_with_joints(bool on) {
 
 template <class Model>
 void start_state(const Model& m, float (&x)[Model::kStateDim][kL]) {
+  const FeatureFrame<float> f = test::frame_at(kStart);
+  std::array<float, kNumPoints> Z;  // the depths IbvsModel starts from
+  for (int i = 0; i < kNumPoints; ++i) Z[static_cast<std::size_t>(i)] = f.cP[static_cast<std::size_t>(i)](2);
   float x0[Model::kStateDim];
-  m.make_state(test::frame_at(kStart), {}, x0);
+  m.make_state(f, Z, x0);
   for (int i = 0; i < Model::kStateDim; ++i)
     for (int l = 0; l < kL; ++l) x[i][l] = x0[i];
 }
@@ -68,8 +76,8 @@ void lane_velocities(float (&v)[6][kL]) {
 
 template <class Model>
 class ModelJointTerm : public ::testing::Test {};
-using Models = ::testing::Types<Dvs3dModel, PbvsModel<PbvsVisibility::kNone>, PbvsModel<PbvsVisibility::kEq17>,
-                                PbvsModel<PbvsVisibility::kEq18>>;
+using Models = ::testing::Types<IbvsModel, Dvs3dModel, PbvsModel<PbvsVisibility::kNone>,
+                                PbvsModel<PbvsVisibility::kEq17>, PbvsModel<PbvsVisibility::kEq18>>;
 TYPED_TEST_SUITE(ModelJointTerm, Models);
 }  // namespace
 
@@ -155,7 +163,10 @@ TEST(ImageTerm, MatchesTheProjectionWithADivide) {
       }
     const float* rows[3 * kNumPoints];
     for (int r = 0; r < 3 * kNumPoints; ++r) rows[r] = P[r];
-    add_image_term<kL>(rows, cam, 1e7f, q);
+    ImageTerm term;
+    term.enabled = true;
+    term.cam = cam;
+    term.add_cost<kL>(rows, q);
     for (int l = 0; l < kL; ++l) {
       EXPECT_EQ(q[l], static_cast<float>(l + 1) + (want[l] ? 1e7f : 0.0f)) << trial << " " << l;
       costed += want[l];

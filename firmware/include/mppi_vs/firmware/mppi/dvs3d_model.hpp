@@ -39,27 +39,36 @@ inline void points_squared_error(const float* const* P, const float (&p_star)[3 
     }
 }
 
-/// The image term on points in the camera frame: q[l] += cost on each lane
+/// The image term on points in the camera frame (not in the paper's 3DVS or
+/// PBVS costs; IbvsModel's C1 on predicted 3D points): with it enabled, a lane
 /// with a point behind the camera (Z <= 0) or projected outside the w x h
-/// image of cam, tested without a divide (Z > 0: 0 <= u0 + fu X / Z <= w
-/// iff -u0 Z <= fu X <= (w - u0) Z; the same for v). IbvsModel's C1 on the
-/// predicted 3D points.
-template <int L>
-inline void add_image_term(const float* const* P, const CameraIntrinsics<float>& cam, float cost, float (&q)[L]) {
-  alignas(64) float out[L] = {};  // 0/1 flags as floats: no branch in the lane loops
-  const float u_lo = -cam.u0, u_hi = cam.width - cam.u0, v_lo = -cam.v0, v_hi = cam.height - cam.v0;
-  for (int i = 0; i < kNumPoints; ++i) {
-    const float* X = P[3 * i];
-    const float* Y = P[3 * i + 1];
-    const float* Z = P[3 * i + 2];
-    for (int l = 0; l < L; ++l) {
-      const float fx = cam.fu * X[l], fy = cam.fv * Y[l], z = Z[l];
-      const bool inside = (z > 0.0f) & (fx >= u_lo * z) & (fx <= u_hi * z) & (fy >= v_lo * z) & (fy <= v_hi * z);
-      out[l] = inside ? out[l] : 1.0f;
+/// image of cam costs `cost` more.
+struct ImageTerm {
+  bool enabled = false;
+  float cost = 1e7f;
+  CameraIntrinsics<float> cam;  ///< the controller's intrinsics
+
+  /// q[l] += cost on each lane out of view; P: the 3 kNumPoints rows X_i, Y_i,
+  /// Z_i [m]. Tested without a divide: for Z > 0, 0 <= u0 + fu X / Z <= w iff
+  /// -u0 Z <= fu X <= (w - u0) Z, the same for v.
+  template <int L>
+  void add_cost(const float* const* P, float (&q)[L]) const {
+    if (!enabled) return;
+    alignas(64) float out[L] = {};  // 0/1 flags as floats: no branch in the lane loops
+    const float u_lo = -cam.u0, u_hi = cam.width - cam.u0, v_lo = -cam.v0, v_hi = cam.height - cam.v0;
+    for (int i = 0; i < kNumPoints; ++i) {
+      const float* X = P[3 * i];
+      const float* Y = P[3 * i + 1];
+      const float* Z = P[3 * i + 2];
+      for (int l = 0; l < L; ++l) {
+        const float fx = cam.fu * X[l], fy = cam.fv * Y[l], z = Z[l];
+        const bool inside = (z > 0.0f) & (fx >= u_lo * z) & (fx <= u_hi * z) & (fy >= v_lo * z) & (fy <= v_hi * z);
+        out[l] = inside ? out[l] : 1.0f;
+      }
     }
+    for (int l = 0; l < L; ++l) q[l] += out[l] > 0.0f ? cost : 0.0f;
   }
-  for (int l = 0; l < L; ++l) q[l] += out[l] > 0.0f ? cost : 0.0f;
-}
+};
 
 struct Dvs3dModel {
   static constexpr int kPointRows = 3 * kNumPoints;
@@ -69,11 +78,7 @@ struct Dvs3dModel {
   float q_weight = 35.0f;  ///< Q = q_weight I12 [1/m^2]
   float p_star[3 * kNumPoints] = {};
   JointLimitTerm joints;  ///< the joint-limit term, off by default
-  /// The image term (add_image_term; not in the paper's MPPI-3DVS), off by
-  /// default, on the controller's intrinsics cam_hat.
-  bool image_term = false;
-  float image_cost = 1e7f;
-  CameraIntrinsics<float> cam_hat;
+  ImageTerm image;        ///< the image term, off by default
 
   /// The encoders' joints this period (JointLimitTerm::observe).
   static constexpr bool kHasJointTerm = true;
@@ -129,7 +134,7 @@ struct Dvs3dModel {
     for (int r = 0; r < kPointRows; ++r) rows[r] = x[r];
     points_squared_error<L>(rows, p_star, q);
     for (int l = 0; l < L; ++l) q[l] *= q_weight;
-    if (image_term) add_image_term<L>(rows, cam_hat, image_cost, q);
+    image.add_cost<L>(rows, q);
     joints.add_cost<kJoint0>(x, q);
   }
 };

@@ -30,11 +30,9 @@ struct PbvsModel {
   float p_star[3 * kNumPoints] = {};                       ///< points in the desired camera frame [m]
   Pose<float> cdMo;                                        ///< desired object pose in the camera frame
   JointLimitTerm joints;                                   ///< the joint-limit term, off by default
-  /// eq. 18 only: the image term on its points (add_image_term; not in the
-  /// paper), off by default, on the intrinsics set_target was given.
-  bool image_term = false;
-  float image_cost = 1e7f;
-  CameraIntrinsics<float> cam_hat;
+  /// eq. 18 only: the image term on its points, off by default, on the
+  /// intrinsics set_target was given.
+  ImageTerm image;
 
   /// The encoders' joints this period (JointLimitTerm::observe).
   static constexpr bool kHasJointTerm = true;
@@ -43,7 +41,7 @@ struct PbvsModel {
   void set_target(const VisualTarget<float>& target, const CameraIntrinsics<float>& cam) {
     for (int i = 0; i < kNumPoints; ++i)
       for (int c = 0; c < 3; ++c) p_star[3 * i + c] = target.cP[i](c);
-    cam_hat = cam;
+    image.cam = cam;
     x_max = 0.5f * cam.width / cam.fu;
     y_max = 0.5f * cam.height / cam.fv;
     cdMo = target.cdMo;
@@ -111,7 +109,7 @@ struct PbvsModel {
       float sq[L];
       points_squared_error<L>(rows, p_star, sq);
       for (int l = 0; l < L; ++l) q[l] += w2 * sq[l];
-      if (image_term) add_image_term<L>(rows, cam_hat, image_cost, q);
+      image.add_cost<L>(rows, q);
     }
     joints.add_cost<kJoint0>(x, q);
   }
