@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <cstring>
 #include <random>
+#include <string>
+#include <type_traits>
 
 #include "mppi_vs/firmware/mppi/controller.hpp"
 #include "mppi_vs/firmware/mppi/dvs3d_model.hpp"
@@ -78,7 +80,19 @@ template <class Model>
 class ModelJointTerm : public ::testing::Test {};
 using Models = ::testing::Types<IbvsModel, Dvs3dModel, PbvsModel<PbvsVisibility::kNone>,
                                 PbvsModel<PbvsVisibility::kEq17>, PbvsModel<PbvsVisibility::kEq18>>;
-TYPED_TEST_SUITE(ModelJointTerm, Models);
+// Names the typed tests by model (ModelJointTerm/Pbvs17.*); also gives the
+// macro its third argument, which -Wpedantic wants.
+struct ModelName {
+  template <class M>
+  static std::string GetName(int) {
+    if constexpr (std::is_same_v<M, IbvsModel>) return "Ibvs";
+    if constexpr (std::is_same_v<M, Dvs3dModel>) return "Dvs3d";
+    if constexpr (std::is_same_v<M, PbvsModel<PbvsVisibility::kNone>>) return "PbvsNone";
+    if constexpr (std::is_same_v<M, PbvsModel<PbvsVisibility::kEq17>>) return "Pbvs17";
+    return "Pbvs18";
+  }
+};
+TYPED_TEST_SUITE(ModelJointTerm, Models, ModelName);
 }  // namespace
 
 TYPED_TEST(ModelJointTerm, JointsFollowTheMapAndABoundCostsTheTermAndOnlyThat) {
