@@ -131,6 +131,38 @@ TYPED_TEST(ModelJointTerm, JointsFollowTheMapAndABoundCostsTheTermAndOnlyThat) {
   }
 }
 
+// A reading 5 mm inside q0's margin (beyond the bound): the bound moves to
+// the reading, so the lane at rest and the lane going back are not charged,
+// the lane going deeper is, and q4's bound, which the reading is inside of,
+// stays where it was.
+TYPED_TEST(ModelJointTerm, AReadingInsideTheMarginMovesTheBoundToItForThatPeriod) {
+  using Model = TypeParam;
+  constexpr int D = Model::kStateDim;
+  float x_off[D][kL], x_on[D][kL], v[6][kL], q_off[kL], q_on[kL];
+  Model off = model_with_joints<Model>(false), on = model_with_joints<Model>(true);
+  Vec6<float> q;
+  Mat6<float> map;
+  for (int j = 0; j < 6; ++j) {
+    q(j) = on.joints.q_now[j];
+    for (int c = 0; c < 6; ++c) map(j, c) = on.joints.qdot_map[j][c];
+  }
+  q(0) = on.joints.q_hi[0] + 0.005f;
+  on.joints.set_joints(q, map);
+  off.joints.set_joints(q, map);
+  start_state(off, x_off);
+  start_state(on, x_on);
+  lane_velocities(v);
+  off.template step<kL>(x_off, v, kDt);
+  on.template step<kL>(x_on, v, kDt);
+  ASSERT_GT(x_on[Model::kJoint0][0], on.joints.q_hi[0]);  // all lanes but 2 beyond the bound
+  off.template cost<kL>(x_off, q_off);
+  on.template cost<kL>(x_on, q_on);
+  EXPECT_EQ(bits(q_on[0]), bits(q_off[0]));       // at rest on the reading
+  EXPECT_EQ(q_on[1], q_off[1] + on.joints.cost);  // deeper than the reading
+  EXPECT_EQ(bits(q_on[2]), bits(q_off[2]));       // going back
+  EXPECT_EQ(q_on[3], q_off[3] + on.joints.cost);  // q4 beyond its own bound
+}
+
 TYPED_TEST(ModelJointTerm, TheControllerRefusesABadReadingAndStepsAfterAGoodOne) {
   using Model = TypeParam;
   MppiController<Model, 32, 20> c;

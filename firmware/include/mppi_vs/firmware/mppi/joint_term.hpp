@@ -2,7 +2,8 @@
 // off in the paper's tests): the six joints ride along in the rollout state,
 // predicted by q_dot = M v_c with M = pinv(eJe) eVc linearized at the joints
 // measured this period, and a step with a joint beyond its limits less a
-// margin costs `cost` more. A model holds one JointLimitTerm, reserves six
+// margin (or beyond the reading, where the reading is inside the margin)
+// costs `cost` more. A model holds one JointLimitTerm, reserves six
 // state rows for it from kRow0 on, and calls start / step / add_cost from its
 // own make_state / step / cost, after its own work (so that a model with the
 // term off keeps its bits).
@@ -87,16 +88,25 @@ struct JointLimitTerm {
       }
   }
 
-  /// q[l] += cost on each lane with a joint beyond a bound.
+  /// q[l] += cost on each lane with a joint beyond a bound. A bound that the
+  /// reading already lies beyond moves out to the reading for this period:
+  /// with a fixed bound, a robot that starts (or is pushed) inside the margin
+  /// would have every sample charged on every step until it leaves, a flat
+  /// cost with no direction in it; moved to the reading, the term charges
+  /// the samples that go deeper and none of those that stay or go back.
   template <int kRow0, int D, int L>
   void add_cost(const float (&x)[D][L], float (&q)[L]) const {
     if (!enabled) return;
     alignas(64) float beyond[L] = {};  // 0/1 flags as floats: no branch in the lane loops
-    for (int j = 0; j < 6; ++j)
+    for (int j = 0; j < 6; ++j) {
+      // A NaN reading compares false and keeps the bound (its state is NaN and refused anyway).
+      const float lo = q_now[j] < q_lo[j] ? q_now[j] : q_lo[j];
+      const float hi = q_now[j] > q_hi[j] ? q_now[j] : q_hi[j];
       for (int l = 0; l < L; ++l) {
         const float qj = x[kRow0 + j][l];
-        beyond[l] = ((qj < q_lo[j]) | (qj > q_hi[j])) ? 1.0f : beyond[l];
+        beyond[l] = ((qj < lo) | (qj > hi)) ? 1.0f : beyond[l];
       }
+    }
     for (int l = 0; l < L; ++l) q[l] += beyond[l] > 0.0f ? cost : 0.0f;
   }
 };
