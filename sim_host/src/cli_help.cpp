@@ -65,7 +65,7 @@ MPPI (defaults: --profile default):
                       (default) samples du with standard deviations s and
                       builds the control cost R = lambda/2 inv(diag(s)); std
                       uses s^2 for both; variance uses s for both (the reading
-                      of shared/reference/paper-protocol.md)
+                      of the protocol page, docs/protocol.md)
   --vmax V --wmax W   bounds |v_i| <= V [m/s], |w_i| <= W [rad/s] of the clamp
                       g(v) inside the dynamics (default none)
   --zmax Z            MPPI-IBVS 3D constraint: penalize depths beyond Z [m]

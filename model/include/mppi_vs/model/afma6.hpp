@@ -1,5 +1,5 @@
 // Kinematics of Inria's Afma6 gantry (ViSP's vpAfma6), see
-// shared/reference/afma6.md. q = (q0, q1, q2) prismatic [m], (q3, q4, q5)
+// docs/afma6.md. q = (q0, q1, q2) prismatic [m], (q3, q4, q5)
 // revolute [rad]. Frames: f the robot base, e the end effector, c the camera.
 #pragma once
 

@@ -1,5 +1,5 @@
 // One visual-servoing episode in the simulated world, scored with the
-// paper's metrics (Section IV-A, shared/reference/paper-protocol.md).
+// paper's metrics (Section IV-A, docs/protocol.md).
 #pragma once
 
 #include <cstdint>

@@ -1,5 +1,5 @@
 // The simulated Afma6 gantry, as ViSP's realistic simulator behaves
-// (shared/reference/afma6.md): camera twist to joint rates through
+// (docs/afma6.md): camera twist to joint rates through
 // pinv(eJe) eVc, twist and joint-rate saturation, explicit Euler in joint
 // space, and the joint-limit stop. Double precision: this is the world.
 #pragma once

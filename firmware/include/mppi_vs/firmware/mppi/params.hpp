@@ -85,7 +85,7 @@ inline MppiParams paper_params() {
 /// only reading under which the paper's lambdas reproduce its convergence
 /// (measured in issue 3's notes; README "MPPI" section).
 enum class SigmaReading : std::uint8_t {
-  kVariance = 0,       ///< sigma2 = cost_sigma2 = s (shared/reference/paper-protocol.md's reading)
+  kVariance = 0,       ///< sigma2 = cost_sigma2 = s (docs/protocol.md's reading)
   kStdDev = 1,         ///< sigma2 = cost_sigma2 = s^2
   kStdDevAndCost = 2,  ///< sigma2 = s^2, cost_sigma2 = s
 };
