@@ -27,6 +27,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+include(GNUInstallDirs)
 include(cmake/ProjectOptions.cmake)
 
 enable_testing()
@@ -46,3 +47,5 @@ endif()
 if(MPPI_VS_BUILD_BENCH AND MPPI_VS_BUILD_SIM)
   add_subdirectory(bench)
 endif()
+
+include(cmake/Install.cmake)

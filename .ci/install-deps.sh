@@ -3,13 +3,19 @@
 #   bash .ci/install-deps.sh          host build (cmake, g++, Eigen, GoogleTest, Benchmark, GNU parallel,
 #                                     clang and its libFuzzer runtime for the fuzz preset, clang-tidy)
 #   bash .ci/install-deps.sh --cross  also the Cortex-M7 and aarch64 cross compilers and QEMU
+#   bash .ci/install-deps.sh --visp   also ViSP 3.5 (libvisp-dev), the oracle of tests/visp/
 set -euo pipefail
 packages=(cmake ninja-build g++ libeigen3-dev libgtest-dev googletest libbenchmark-dev parallel
           clang libclang-rt-14-dev clang-tidy)
-if [ "${1:-}" = "--cross" ]; then
-  packages+=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib picolibc-arm-none-eabi
-             qemu-system-arm qemu-user crossbuild-essential-arm64)
-fi
+for arg in "$@"; do
+  case $arg in
+    --cross)
+      packages+=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib picolibc-arm-none-eabi
+                 qemu-system-arm qemu-user crossbuild-essential-arm64) ;;
+    --visp) packages+=(libvisp-dev) ;;
+    *) echo "install-deps.sh: unknown option $arg" >&2; exit 2 ;;
+  esac
+done
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -20,6 +20,7 @@ add_library(mppi_vs_determinism INTERFACE)
 # so they are off; the large-product GEMM path is disabled the same way on every
 # target because it changes the bits and references free()/alloca.
 target_compile_options(mppi_vs_determinism INTERFACE -ffp-contract=off -fno-math-errno)
+set_target_properties(mppi_vs_determinism PROPERTIES EXPORT_NAME determinism)  # installed: it travels with the model
 target_compile_definitions(mppi_vs_determinism INTERFACE
   EIGEN_DONT_VECTORIZE
   EIGEN_MAX_STATIC_ALIGN_BYTES=0
