@@ -105,6 +105,13 @@ std::map<std::string, Handler> task_handlers() {
     o.spec.l_case = static_cast<InteractionCase>(n);
     return "";
   };
+  h["--depth"] = [](Args& a, CliOptions& o) -> std::string {
+    const char* s = a.take();
+    const std::string d = s ? s : "";
+    if (d != "estimated" && d != "true") return "--depth expects estimated or true";
+    o.spec.measured_depth = d == "true";
+    return "";
+  };
   h["--lambda"] = [](Args& a, CliOptions& o) -> std::string {
     double v;
     if (!a.positive(v)) return "--lambda expects a number > 0";
@@ -353,6 +360,8 @@ CliParse parse_cli(int argc, char** argv, CliOptions& opt, std::string& err) {
   if (parsed != CliParse::kOk) return parsed;
   if (!opt.have_scheme) return err = "--scheme is required", CliParse::kError;
   if (!opt.have_init) return err = "--init is required", CliParse::kError;
+  if (opt.spec.measured_depth && opt.spec.scheme != Scheme::kClassicalIbvs)
+    return err = "--depth applies to c-ibvs only", CliParse::kError;
   return CliParse::kOk;
 }
 

@@ -22,6 +22,10 @@ Task:
   --case N            IBVS interaction matrix L_hat: 0 current features and
                       propagated depth, 1 current features and desired depth,
                       2 desired features and depth, 3 mean of 0 and 2 (default 0)
+  --depth estimated|true
+                      C-IBVS, cases 0 and 3: the depths of L_hat, propagated
+                      from the start's with the executed twist (default), or
+                      the true ones each period (ViSP's CURRENT law)
   --lambda L          > 0: gain of a classical law [1/s] (default 0.5), or the
                       MPPI temperature (default 100 IBVS, 1e-2 3DVS, 1e-3
                       PBVS): of the weights under --profile paper, of the

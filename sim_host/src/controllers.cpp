@@ -32,6 +32,7 @@ std::unique_ptr<HostController> make_controller(const TaskSpec& spec, const Visu
   p.lambda = static_cast<float>(effective_lambda(spec));
   p.dt = static_cast<float>(spec.dt);
   p.l_case = spec.l_case;
+  p.measured_depth = spec.measured_depth;
   p.cam_hat = cam_hat;
   switch (spec.scheme) {
     case Scheme::kClassicalIbvs: return make_classical<ClassicalIbvs<float>>(p, target, error);

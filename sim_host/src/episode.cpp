@@ -160,7 +160,7 @@ struct World {
 };
 
 // Places the robot and builds the controller; false with a reason if the task cannot start.
-bool set_up(const TaskSpec& spec, World& w, std::string* error) {
+bool set_up(const TaskSpec& spec, const ControllerFactory& make, World& w, std::string* error) {
   if (!w.robot.set_camera_pose(spec.oMc_init)) {
     if (error) *error = "initial pose is outside the Afma6 joint limits";
     return false;
@@ -173,7 +173,7 @@ bool set_up(const TaskSpec& spec, World& w, std::string* error) {
   w.target = make_target(spec.oMc_desired, w.camera.object_points(), cam);
   const CalibrationError& e = spec.calibration;
   const auto cam_hat = cam.with_errors(e.df, e.drho_u, e.drho_v, e.du0, e.dv0).cast<float>();
-  w.controller = make_controller(spec, to_float(w.target), cam_hat, error);
+  w.controller = make(spec, to_float(w.target), cam_hat, error);
   return w.controller != nullptr;
 }
 
@@ -181,8 +181,13 @@ bool set_up(const TaskSpec& spec, World& w, std::string* error) {
 
 std::optional<EpisodeResult> run_episode(const TaskSpec& spec, std::vector<TrajectorySample>* trajectory,
                                          std::string* error) {
+  return run_episode(spec, ControllerFactory(make_controller), trajectory, error);
+}
+
+std::optional<EpisodeResult> run_episode(const TaskSpec& spec, const ControllerFactory& make,
+                                         std::vector<TrajectorySample>* trajectory, std::string* error) {
   World w(spec);
-  if (!set_up(spec, w, error)) return std::nullopt;
+  if (!set_up(spec, make, w, error)) return std::nullopt;
   Loop loop(*w.controller, w.clock, w.sensor, w.actuator, w.encoder);
   EpisodeResult r;
   const int n_steps = static_cast<int>(std::lround(spec.duration_s / spec.dt));

@@ -16,7 +16,8 @@ set_tests_properties(cli.task45_cibvs_joint_limit PROPERTIES PASS_REGULAR_EXPRES
 
 # Bad arguments: a message and exit code 2.
 foreach(bad "--scheme;nope;${task113}" "--scheme;c-ibvs" "--scheme;c-ibvs;--init;1;2" "--scheme;c-ibvs;--lambda;-1;${task113}"
-            "--scheme;c-ibvs;--case;7;${task113}" "--bogus" "--scheme;c-ibvs;--init;0;0;5;0;0;0")
+            "--scheme;c-ibvs;--case;7;${task113}" "--bogus" "--scheme;c-ibvs;--init;0;0;5;0;0;0"
+            "--scheme;c-ibvs;--depth;exact;${task113}" "--scheme;c-pbvs;--depth;true;${task113}")
   string(MAKE_C_IDENTIFIER "${bad}" id)
   add_test(NAME cli.bad_args_${id} COMMAND sh -c "\"$0\" \"$@\" 2>&1; test $? -eq 2" ${sim} ${bad})
 endforeach()

@@ -154,3 +154,30 @@ TEST(DepthEstimator, PropagationMatchesTrueMotionToSecondOrder) {
       EXPECT_NEAR(est.Z[i], f1.cP[i](2), 2.0 * dt * dt + 2e-6) << dt;  // float truth: 1e-6 m
   }
 }
+
+// With measured_depth, CASE #0 uses the frame's depths: after a reset at one
+// pose and a step at another (no propagation in between), its command is
+// that of a law reset at the second pose (whose estimate is those depths),
+// and the propagating law's is not.
+TEST(ClassicalIbvs, MeasuredDepthUsesTheFramesDepthsInsteadOfTheEstimate) {
+  const auto f0 = test::frame_at(pose_from_paper(0.1, -0.1, -1.0, 5.0, -10.0, 30.0));
+  const auto f1 = test::frame_at(pose_from_paper(0.05, -0.05, -0.9, 3.0, -5.0, 20.0));
+  for (const InteractionCase c : {InteractionCase::kCurrent, InteractionCase::kMean}) {
+    auto measured = make_law<ClassicalIbvs<float>>(c), estimated = make_law<ClassicalIbvs<float>>(c),
+         fresh = make_law<ClassicalIbvs<float>>(c);
+    ClassicalParams<float> p;
+    p.l_case = c;
+    p.v_max = p.w_max = 1e3f;
+    p.measured_depth = true;
+    ASSERT_EQ(measured.configure(p, test::target_at(kGoal)), Status::kOk);
+    ASSERT_EQ(measured.reset(f0), Status::kOk);
+    ASSERT_EQ(estimated.reset(f0), Status::kOk);
+    ASSERT_EQ(fresh.reset(f1), Status::kOk);
+    Vec6<float> v_measured, v_estimated, v_fresh;
+    ASSERT_EQ(measured.step(f1, v_measured), Status::kOk);
+    ASSERT_EQ(estimated.step(f1, v_estimated), Status::kOk);
+    ASSERT_EQ(fresh.step(f1, v_fresh), Status::kOk);
+    EXPECT_EQ(v_measured, v_fresh) << static_cast<int>(c);
+    EXPECT_GT((v_estimated - v_fresh).norm(), 1e-3f * v_fresh.norm()) << static_cast<int>(c);
+  }
+}

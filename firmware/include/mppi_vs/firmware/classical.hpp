@@ -29,6 +29,10 @@ struct ClassicalParams {
   T w_max = T(0.7);                                    ///< [rad/s]
   InteractionCase l_case = InteractionCase::kCurrent;  ///< IBVS only
   CameraIntrinsics<T> cam_hat;                         ///< the controller's estimate of the intrinsics (IBVS only)
+  /// IBVS CASE #0 and #3: build L_hat with the frame's measured depths
+  /// (frame.cP z, a depth sensor's, as ViSP's CURRENT law does in
+  /// simulation) instead of the estimate propagated with the executed twist.
+  bool measured_depth = false;
 };
 
 template <class T>
@@ -125,15 +129,18 @@ class ClassicalIbvs : public ClassicalLawBase<T> {
     const Status s = this->check(frame, v_c);
     if (s != Status::kOk) return s;
     const ClassicalParams<T>& p = this->params_;
-    std::array<T, kNumPoints> Z_star;
-    for (int i = 0; i < kNumPoints; ++i) Z_star[i] = this->target_.cP[i](2);
+    std::array<T, kNumPoints> Z_star, Z = depth_.Z;
+    for (int i = 0; i < kNumPoints; ++i) {
+      Z_star[i] = this->target_.cP[i](2);
+      if (p.measured_depth) Z[i] = frame.cP[i](2);
+    }
     Mat<T, 2 * kNumPoints, 6> L;
     switch (p.l_case) {
-      case InteractionCase::kCurrent: L = stacked_interaction_pixel(frame.uv, depth_.Z, p.cam_hat); break;
+      case InteractionCase::kCurrent: L = stacked_interaction_pixel(frame.uv, Z, p.cam_hat); break;
       case InteractionCase::kCurrentDesiredDepth: L = stacked_interaction_pixel(frame.uv, Z_star, p.cam_hat); break;
       case InteractionCase::kDesired: L = stacked_interaction_pixel(this->target_.uv, Z_star, p.cam_hat); break;
       default:
-        L = T(0.5) * (stacked_interaction_pixel(frame.uv, depth_.Z, p.cam_hat) +
+        L = T(0.5) * (stacked_interaction_pixel(frame.uv, Z, p.cam_hat) +
                       stacked_interaction_pixel(this->target_.uv, Z_star, p.cam_hat));
     }
     Vec<T, 2 * kNumPoints> e;

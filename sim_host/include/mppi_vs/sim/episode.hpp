@@ -3,7 +3,9 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -80,6 +82,7 @@ struct CalibrationError {
 struct TaskSpec {
   Scheme scheme = Scheme::kClassicalIbvs;
   InteractionCase l_case = InteractionCase::kCurrent;
+  bool measured_depth = false;   ///< C-IBVS: L_hat from the true depths (--depth true), not the propagated ones
   std::optional<double> lambda;  ///< classical gain [1/s] or MPPI temperature; default by scheme
   MppiSpec mppi;
   Pose<double> oMc_init;
@@ -159,5 +162,17 @@ double effective_lambda(const TaskSpec& spec);
 /// initial pose is out of the robot's reach or a point is outside the image.
 std::optional<EpisodeResult> run_episode(const TaskSpec& spec, std::vector<TrajectorySample>* trajectory,
                                          std::string* error);
+
+struct HostController;
+/// Builds an episode's controller from the task, the target as the controller
+/// sees it (float) and the controller's intrinsics; nullptr with the reason
+/// in error. make_controller (controllers.hpp) is the simulator's.
+using ControllerFactory = std::function<std::unique_ptr<HostController>(const TaskSpec&, const VisualTarget<float>&,
+                                                                        const CameraIntrinsics<float>&, std::string*)>;
+
+/// run_episode with a controller of the caller's in the same world and loop
+/// (the ViSP cross-checks of tests/visp/ drive vpServo through it).
+std::optional<EpisodeResult> run_episode(const TaskSpec& spec, const ControllerFactory& make_controller,
+                                         std::vector<TrajectorySample>* trajectory, std::string* error);
 
 }  // namespace mppi_vs::sim
