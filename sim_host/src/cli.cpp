@@ -303,12 +303,6 @@ void add_output_handlers(std::map<std::string, Handler>& h) {
   };
 }
 
-bool compiled(int K, int T) {
-  for (const auto& kt : compiled_mppi_configs())
-    if (kt.first == K && kt.second == T) return true;
-  return false;
-}
-
 }  // namespace
 
 namespace {
@@ -342,11 +336,8 @@ CliParse parse_flags(int argc, char** argv, CliOptions& opt, std::string& err) {
     err = it->second(a, opt);
     if (!err.empty()) return CliParse::kError;
   }
-  if (is_mppi(opt.spec.scheme) && !compiled(opt.spec.mppi.samples, opt.spec.mppi.horizon)) {
-    err = "no compiled MPPI configuration K=" + std::to_string(opt.spec.mppi.samples) +
-          " T=" + std::to_string(opt.spec.mppi.horizon) + "; compiled (K x T):";
-    for (const auto& kt : compiled_mppi_configs())
-      err += " " + std::to_string(kt.first) + "x" + std::to_string(kt.second);
+  if (is_mppi(opt.spec.scheme) && !is_compiled_size(opt.spec.mppi.samples, opt.spec.mppi.horizon)) {
+    err = unsupported_size_message(opt.spec.mppi.samples, opt.spec.mppi.horizon);
     return CliParse::kError;
   }
   return CliParse::kOk;

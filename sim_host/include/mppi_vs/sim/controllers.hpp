@@ -3,8 +3,6 @@
 
 #include <memory>
 #include <string>
-#include <utility>
-#include <vector>
 
 #include "mppi_vs/model/afma6.hpp"
 #include "mppi_vs/sim/episode.hpp"
@@ -27,8 +25,27 @@ struct HostController {
 std::unique_ptr<HostController> make_controller(const TaskSpec& spec, const VisualTarget<float>& target,
                                                 const CameraIntrinsics<float>& cam_hat, std::string* error);
 
-/// The MPPI configurations (K, T) compiled into the simulator.
-const std::vector<std::pair<int, int>>& compiled_mppi_configs();
+/// An MPPI size: K samples, T horizon steps (both compile-time in the firmware).
+struct MppiSize {
+  int K, T;
+};
+/// The sizes the simulator is compiled for, the one list of them: each costs
+/// five model instantiations, so only sizes that a test, benchmark or
+/// campaign row runs are here (the board images compile their own).
+inline constexpr MppiSize kMppiSizes[] = {
+    {2000, 175},  // Table I (Tests 1-4, 6-8, 11-28)
+    {1000, 250},  // Test 5, t_p = 5 s
+    {2000, 50},   // Test 9, t_p = 1 s
+    {100, 175},   // Test 10
+    {128, 64},    // the simulator's MPPI tests
+    {64, 56},     // the board's size (default profile)
+    {32, 20},     // smoke runs
+};
+
+/// Whether K x T is in kMppiSizes.
+bool is_compiled_size(int K, int T);
+/// "no compiled MPPI configuration K=33 T=20; compiled (K x T): 2000x175 ...".
+std::string unsupported_size_message(int K, int T);
 
 std::unique_ptr<HostController> make_mppi_controller(const TaskSpec& spec, const VisualTarget<float>& target,
                                                      const CameraIntrinsics<float>& cam_hat, std::string* error);
