@@ -14,7 +14,7 @@ target_link_libraries(mppi_vs_sim_exe PRIVATE mppi_vs_sim mppi_vs_warnings)
 add_executable(mppi_vs_gen_scenario src/gen_scenario.cpp)
 target_link_libraries(mppi_vs_gen_scenario PRIVATE mppi_vs_sim mppi_vs_warnings)
 
-# The campaign (issue 6): data files under data/campaign/, found by default
+# The campaign: data files under data/campaign/, found by default
 # in the source tree.
 add_executable(mppi_vs_campaign src/campaign_main.cpp src/campaign_cli.cpp)
 target_compile_definitions(mppi_vs_campaign PRIVATE MPPI_VS_CAMPAIGN_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data/campaign")

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Success rates under each feature-path fault (issue 7) on the campaign's 120
+# Success rates under each feature-path fault on the campaign's 120
 # poses for C-IBVS (Test 6's law: lambda_s 0.5, twist bounds 0.2 m/s,
 # 0.7 rad/s), MPPI-IBVS (Test 10: K = 100) and MPPI-PBVS with eq. 17 (Test 26
 # at K = 100). K = 100 makes 1200 MPPI episodes affordable on a small machine

@@ -133,7 +133,7 @@ bool parse_json_line(const std::string& line, EpisodeRecord& r) {
     return false;
   }
   // Optional fields, for older files: the --extra flags (absent: none), and
-  // those added with the fault runs (issue 7).
+  // those added with the fault runs.
   if (field(line, "extra")) {
     const auto extra = quoted_field(line, "extra");
     if (!extra || extra->empty()) return false;

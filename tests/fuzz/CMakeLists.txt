@@ -1,4 +1,4 @@
-# libFuzzer targets (issue 7). Clang only: the fuzz preset builds them with
+# libFuzzer targets. Clang only: the fuzz preset builds them with
 # ASan and UBSan; ctest runs each for a short time from its committed corpus.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "MPPI_VS_BUILD_FUZZ needs clang (use the fuzz preset)")

@@ -1,4 +1,4 @@
-// Issue 3's acceptance at the paper's parameters (Table I: K = 2000, T = 175,
+// The paper's own parameters (Table I: K = 2000, T = 175,
 // Sigma_u read as standard deviations with R = lambda/2 inv(diag(s)), the
 // simulator's default): MPPI-IBVS CASE #0 converges on task #113, MPPI-PBVS
 // with eq. 17 on task #15, and with Z_max = 1.1 m MPPI-IBVS converges on the

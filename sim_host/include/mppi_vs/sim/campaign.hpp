@@ -83,7 +83,7 @@ struct EpisodeRecord {
   double final_translation_error_m = 0.0, final_rotation_error_deg = 0.0;
   int steps = 0;
   bool stopped_early = false;
-  bool commands_finite = true;              ///< every command finite (faults: issue 7)
+  bool commands_finite = true;              ///< every command finite (under faults)
   double max_abs_v = 0.0, max_abs_w = 0.0;  ///< largest commanded |v_i| [m/s], |w_i| [rad/s]
   int faulted_steps = 0;                    ///< periods whose status was not ok
   double wall_s = 0.0;                      ///< host time of the episode [s]

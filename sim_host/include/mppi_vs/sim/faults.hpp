@@ -1,4 +1,4 @@
-// Faults of the feature path injected by the simulator (issue 7): frame
+// Faults of the feature path injected by the simulator: frame
 // drops, measurement latency, bursts of pixel noise, a point occluded for a
 // while. Applied between the camera and the controller's sensor port.
 #pragma once

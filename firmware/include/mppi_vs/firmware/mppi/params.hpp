@@ -83,7 +83,7 @@ inline MppiParams paper_params() {
 /// How the paper's Sigma_u numbers (Table I) become sigma2 and cost_sigma2.
 /// The paper is ambiguous; kStdDevAndCost is the default because it is the
 /// only reading under which the paper's lambdas reproduce its convergence
-/// (measured in issue 3's notes; README "MPPI" section).
+/// (measured in results/paper-profile.md; docs/mppi.md).
 enum class SigmaReading : std::uint8_t {
   kVariance = 0,       ///< sigma2 = cost_sigma2 = s (docs/protocol.md's reading)
   kStdDev = 1,         ///< sigma2 = cost_sigma2 = s^2

@@ -8,7 +8,7 @@
 // a 9-point quadratic Savitzky-Golay filter after each update, padded on the
 // left with the controls already applied and on the right with the last
 // entry. The paper does not mention it; it is on by default (MppiParams) because
-// it gives the paper's smooth velocities: measured in issue 3's notes.
+// it gives the paper's smooth velocities: measured in results/paper-profile.md.
 #pragma once
 
 namespace mppi_vs::mppi {
