@@ -89,7 +89,7 @@ void BM_MppiStep(benchmark::State& state) {
   using Controller = mppi::MppiController<Model, K, T, 2>;
   auto c = std::make_unique<Controller>();
   mppi::MppiParams p;
-  p.lambda = std::is_base_of_v<mppi::IbvsModel, Model> ? 100.0f : 1e-3f;
+  p.lambda = static_cast<float>(Model::kPaperLambda);
   if (c->configure(p, make_model<Model>(), kCam) != Status::kOk) state.SkipWithError("configure");
   const auto f = task113_frame();
   c->reset(f);

@@ -62,9 +62,9 @@ void apply_profile(Profile profile, MppiSpec& m) {
 double effective_lambda(const TaskSpec& spec) {
   if (spec.lambda) return *spec.lambda;
   switch (spec.scheme) {
-    case Scheme::kMppiIbvs: return 100.0;
-    case Scheme::kMppi3dvs: return 1e-2;
-    case Scheme::kMppiPbvs: return 1e-3;
+    case Scheme::kMppiIbvs: return mppi::kPaperLambdaIbvs;
+    case Scheme::kMppi3dvs: return mppi::kPaperLambda3dvs;
+    case Scheme::kMppiPbvs: return mppi::kPaperLambdaPbvs;
     default: return 0.5;
   }
 }

@@ -145,8 +145,8 @@ struct EpisodeResult {
 /// the 12 point errors (3DVS) or on c*t_c (PBVS).
 double convergence_threshold(Scheme s);
 
-/// The lambda a task runs with: the given one, else 0.5 (classical), 100
-/// (MPPI-IBVS), 1e-2 (MPPI-3DVS), 1e-3 (MPPI-PBVS).
+/// The lambda a task runs with: the given one, else 0.5 (classical) or the
+/// MPPI scheme's Table I temperature (mppi::kPaperLambda*, params.hpp).
 double effective_lambda(const TaskSpec& spec);
 
 /// Runs the episode; appends one sample per period to trajectory if given.

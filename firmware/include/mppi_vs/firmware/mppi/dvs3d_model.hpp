@@ -7,6 +7,7 @@
 
 #include "mppi_vs/firmware/feature_frame.hpp"
 #include "mppi_vs/firmware/mppi/joint_term.hpp"
+#include "mppi_vs/firmware/mppi/params.hpp"
 #include "mppi_vs/firmware/mppi/proposals.hpp"
 #include "mppi_vs/model/pinv.hpp"
 
@@ -82,6 +83,7 @@ struct Dvs3dModel {
 
   /// The encoders' joints this period (JointLimitTerm::observe).
   static constexpr bool kHasJointTerm = true;
+  static constexpr double kPaperLambda = kPaperLambda3dvs;  ///< Table I's temperature [m^2]
   Status observe_joints(const afma6::Joints<double>& q) { return joints.observe(q); }
 
   void set_target(const VisualTarget<float>& target) {

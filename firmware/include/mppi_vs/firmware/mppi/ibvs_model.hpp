@@ -12,6 +12,7 @@
 
 #include "mppi_vs/firmware/classical.hpp"
 #include "mppi_vs/firmware/mppi/joint_term.hpp"
+#include "mppi_vs/firmware/mppi/params.hpp"
 #include "mppi_vs/firmware/mppi/proposals.hpp"
 #include "mppi_vs/model/afma6.hpp"
 #include "mppi_vs/model/pinv.hpp"
@@ -40,6 +41,7 @@ struct IbvsModel {
 
   /// The encoders' joints this period (JointLimitTerm::observe).
   static constexpr bool kHasJointTerm = true;
+  static constexpr double kPaperLambda = kPaperLambdaIbvs;  ///< Table I's temperature [px^2]
   Status observe_joints(const afma6::Joints<double>& q) { return joints.observe(q); }
 
   /// Takes s*, Z* from the target and precomputes the constant L(s*, Z*).

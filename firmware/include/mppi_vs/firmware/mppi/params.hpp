@@ -20,11 +20,19 @@ enum class Weighting : std::uint8_t {
   kCostToGo = 1,         ///< S_{t,k} from t onward (the paper's eq. 13 read literally)
 };
 
+/// Table I's temperatures, the one place they are written: each model names
+/// its own as kPaperLambda. In units of its cost (IBVS: px^2, 3DVS and PBVS:
+/// m^2 and rad^2); double so that a host report prints them as written, and
+/// exactly 100.0f, 1e-2f, 1e-3f once rounded to float.
+inline constexpr double kPaperLambdaIbvs = 100.0;
+inline constexpr double kPaperLambda3dvs = 1e-2;
+inline constexpr double kPaperLambdaPbvs = 1e-3;
+
 struct MppiParams {
   /// The temperature lambda: of the weights exp(-S / lambda) unless
   /// ess_fraction adapts them, and always the scale of the control cost's
   /// R = lambda/2 inv(Sigma).
-  float lambda = 100.0f;
+  float lambda = static_cast<float>(kPaperLambdaIbvs);
   float nu = 1000.0f;  ///< exploration variance, only in the control cost
   /// Variance of du. Default: the paper's Table I numbers read as standard
   /// deviations (0.02 m/s, 0.01 m/s, ...), squared; see sigma_u_reading() below.

@@ -36,6 +36,7 @@ struct PbvsModel {
 
   /// The encoders' joints this period (JointLimitTerm::observe).
   static constexpr bool kHasJointTerm = true;
+  static constexpr double kPaperLambda = kPaperLambdaPbvs;  ///< Table I's temperature
   Status observe_joints(const afma6::Joints<double>& q) { return joints.observe(q); }
 
   void set_target(const VisualTarget<float>& target, const CameraIntrinsics<float>& cam) {

@@ -31,9 +31,9 @@ template <class Model>
 using SweepController = mppi::MppiController<Model, kEmbeddedSamples, kEmbeddedHorizon, 1>;
 
 /// Calls f(model, params) with scheme s's model set on the target (paper
-/// camera) and its Table I parameters (lambda 100, 1e-2, 1e-3 for IBVS, 3DVS,
-/// PBVS; seed 1), and returns what f returns. f is generic over the model
-/// type, so that the caller chooses where the controller lives.
+/// camera) and its Table I parameters (the model's kPaperLambda, seed 1), and
+/// returns what f returns. f is generic over the model type, so that the
+/// caller chooses where the controller lives.
 template <class F>
 auto with_sweep_model(SweepScheme s, const Target& target, F&& f) {
   const auto cam = CameraIntrinsics<float>::paper();
@@ -54,26 +54,26 @@ auto with_sweep_model(SweepScheme s, const Target& target, F&& f) {
     case SweepScheme::kDvs3d: {
       mppi::Dvs3dModel m;
       m.set_target(t);
-      p.lambda = 1e-2f;
+      p.lambda = static_cast<float>(decltype(m)::kPaperLambda);
       return f(m, p);
     }
     case SweepScheme::kPbvsNone: {
       mppi::PbvsModel<mppi::PbvsVisibility::kNone> m;
       m.set_target(t, cam);
-      p.lambda = 1e-3f;
+      p.lambda = static_cast<float>(decltype(m)::kPaperLambda);
       return f(m, p);
     }
     case SweepScheme::kPbvsEq17: {
       mppi::PbvsModel<mppi::PbvsVisibility::kEq17> m;
       m.set_target(t, cam);
-      p.lambda = 1e-3f;
+      p.lambda = static_cast<float>(decltype(m)::kPaperLambda);
       return f(m, p);
     }
     case SweepScheme::kPbvsEq18:
     default: {  // and an out-of-range value (sweep_name gives "?")
       mppi::PbvsModel<mppi::PbvsVisibility::kEq18> m;
       m.set_target(t, cam);
-      p.lambda = 1e-3f;
+      p.lambda = static_cast<float>(decltype(m)::kPaperLambda);
       return f(m, p);
     }
   }
