@@ -1,5 +1,5 @@
 # sim_host/: the simulated world (Afma6 gantry, camera) and the PC programs.
-add_library(mppi_vs_sim STATIC src/robot_sim.cpp src/camera_sim.cpp src/episode.cpp src/report.cpp
+add_library(mppi_vs_sim STATIC src/robot_sim.cpp src/camera_sim.cpp src/task.cpp src/episode.cpp src/report.cpp
   src/controllers.cpp src/controllers_mppi.cpp src/controllers_mppi_ibvs.cpp src/controllers_mppi_3dvs.cpp
   src/controllers_mppi_pbvs.cpp src/scenario_recorder.cpp src/cli.cpp src/cli_help.cpp
   src/campaign_files.cpp src/campaign_report.cpp src/campaign_table.cpp src/qemu_op_count.cpp)

@@ -15,7 +15,7 @@ files=$(ls "$out"/test*.jsonl "$out"/board.jsonl 2>/dev/null || true)
 {
   echo "# The default profile on the campaign's poses"
   echo
-  echo "MPPI rows: \`--profile default\` (README, \"Profiles\": Table I plus the ancillary proposal"
+  echo "MPPI rows: \`--profile default\` (\`docs/mppi.md\`, \"Profiles\": Table I plus the ancillary proposal"
   echo "of the scheme's classical law, the adaptive temperature, antithetic pairs, noise-free"
   echo "samples, the joint-limit term and, for MPPI-3DVS and MPPI-PBVS eq. 18, the image term),"
   echo "on the 120 poses and seeds of Table II (\`results/paper-table.md\` runs the same rows"
@@ -23,6 +23,13 @@ files=$(ls "$out"/test*.jsonl "$out"/board.jsonl 2>/dev/null || true)
   echo "files; rows 29 and 30 have no counterpart in the paper. Made by"
   echo "\`sim_host/scripts/run-default-campaign.sh\`; what each mechanism buys is in"
   echo "\`results/ablation.md\`."
+  if [ -n "${STALE_FILES:-}" ]; then
+    echo
+    echo "Made before the joint-limit term's bound follows a reading inside the margin (commit"
+    echo "709d1e1), to be rerun: ${STALE_FILES}. Episodes whose joint readings never entered"
+    echo "the margin are the same bits under both builds; in the files rerun so far, at most 6"
+    echo "of 120 episodes changed (README, \"MPPI profiles\", gives the counts of both)."
+  fi
   echo
   sed '1,2d' "$tmp"
   if [ -s "$out/fresh60-test01.jsonl" ]; then

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "mppi_vs/sim/episode.hpp"
+#include "mppi_vs/sim/task.hpp"
 
 namespace mppi_vs::sim {
 

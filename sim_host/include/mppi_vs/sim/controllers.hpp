@@ -5,7 +5,7 @@
 #include <string>
 
 #include "mppi_vs/model/afma6.hpp"
-#include "mppi_vs/sim/episode.hpp"
+#include "mppi_vs/sim/task.hpp"
 
 namespace mppi_vs::sim {
 
