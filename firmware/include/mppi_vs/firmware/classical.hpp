@@ -13,14 +13,6 @@
 
 namespace mppi_vs {
 
-/// How the IBVS interaction matrix L_hat is built (Section II-A).
-enum class InteractionCase : std::uint8_t {
-  kCurrent = 0,              ///< CASE #0: L(s_t, Z_hat_t), depths propagated
-  kCurrentDesiredDepth = 1,  ///< CASE #1: L(s_t, Z*)
-  kDesired = 2,              ///< CASE #2: L(s*, Z*), constant
-  kMean = 3,                 ///< CASE #3: (CASE #0 + CASE #2) / 2
-};
-
 template <class T>
 struct ClassicalParams {
   T lambda = T(0.5);                                   ///< gain lambda_s [1/s]
@@ -41,16 +33,6 @@ inline Status validate_params(const ClassicalParams<T>& p) {
   if (!(p.cam_hat.fu > T(0)) || !(p.cam_hat.fv > T(0))) return Status::kInvalidParameter;
   if (static_cast<int>(p.l_case) > 3) return Status::kInvalidParameter;
   return Status::kOk;
-}
-
-/// Stacked IBVS interaction matrix of the four points (8 x 6).
-template <class T>
-inline Mat<T, 2 * kNumPoints, 6> stacked_interaction_pixel(const std::array<Vec2<T>, kNumPoints>& uv,
-                                                           const std::array<T, kNumPoints>& Z,
-                                                           const CameraIntrinsics<T>& cam) {
-  Mat<T, 2 * kNumPoints, 6> L;
-  for (int i = 0; i < kNumPoints; ++i) L.template middleRows<2>(2 * i) = interaction_point_pixel(uv[i], Z[i], cam);
-  return L;
 }
 
 /// Common shape of the three laws: reset() with the first frame, then step().

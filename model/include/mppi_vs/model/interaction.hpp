@@ -3,10 +3,21 @@
 // camera frame: s_dot = L v_c.
 #pragma once
 
+#include <array>
+#include <cstdint>
+
 #include "mppi_vs/model/camera.hpp"
 #include "mppi_vs/model/pose.hpp"
 
 namespace mppi_vs {
+
+/// How the IBVS interaction matrix L_hat is built (Section II-A).
+enum class InteractionCase : std::uint8_t {
+  kCurrent = 0,              ///< CASE #0: L(s_t, Z_hat_t), depths propagated
+  kCurrentDesiredDepth = 1,  ///< CASE #1: L(s_t, Z*)
+  kDesired = 2,              ///< CASE #2: L(s*, Z*), constant
+  kMean = 3,                 ///< CASE #3: (CASE #0 + CASE #2) / 2
+};
 
 /// 2D point in pixels (Section II-A): d(u, v)/dt for a point at pixel (u, v)
 /// with depth Z [m], under the intrinsics cam.
@@ -36,6 +47,16 @@ inline Mat6<T> interaction_pbvs(const Pose<T>& cdMc) {
   Mat6<T> L = Mat6<T>::Zero();
   L.template topLeftCorner<3, 3>() = cdMc.R;
   L.template bottomRightCorner<3, 3>() = interaction_thetau(thetau_from_rotation(cdMc.R));
+  return L;
+}
+
+/// Stacked IBVS interaction matrix of the four points (8 x 6).
+template <class T>
+inline Mat<T, 2 * kNumPoints, 6> stacked_interaction_pixel(const std::array<Vec2<T>, kNumPoints>& uv,
+                                                           const std::array<T, kNumPoints>& Z,
+                                                           const CameraIntrinsics<T>& cam) {
+  Mat<T, 2 * kNumPoints, 6> L;
+  for (int i = 0; i < kNumPoints; ++i) L.template middleRows<2>(2 * i) = interaction_point_pixel(uv[i], Z[i], cam);
   return L;
 }
 

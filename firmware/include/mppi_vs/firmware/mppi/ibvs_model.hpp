@@ -10,11 +10,12 @@
 
 #include <limits>
 
-#include "mppi_vs/firmware/classical.hpp"
+#include "mppi_vs/firmware/feature_frame.hpp"
 #include "mppi_vs/firmware/mppi/joint_term.hpp"
 #include "mppi_vs/firmware/mppi/params.hpp"
 #include "mppi_vs/firmware/mppi/proposals.hpp"
 #include "mppi_vs/model/afma6.hpp"
+#include "mppi_vs/model/interaction.hpp"
 #include "mppi_vs/model/pinv.hpp"
 
 namespace mppi_vs::mppi {
