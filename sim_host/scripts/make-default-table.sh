@@ -23,12 +23,15 @@ files=$(ls "$out"/test*.jsonl "$out"/board.jsonl 2>/dev/null || true)
   echo "files; rows 29 and 30 have no counterpart in the paper. Made by"
   echo "\`sim_host/scripts/run-default-campaign.sh\`; what each mechanism buys is in"
   echo "\`results/ablation.md\`."
-  if [ -n "${STALE_FILES:-}" ]; then
+  if [ -n "${PARTIAL_FILES:-}" ]; then
     echo
-    echo "Made before the joint-limit term's bound follows a reading inside the margin (commit"
-    echo "709d1e1), to be rerun: ${STALE_FILES}. Episodes whose joint readings never entered"
-    echo "the margin are the same bits under both builds; in the files rerun so far, at most 6"
-    echo "of 120 episodes changed (README, \"MPPI profiles\", gives the counts of both)."
+    echo "The joint-limit term's bound now follows a reading that lies inside the margin (commit"
+    echo "709d1e1), which changes an episode only if a joint reading enters the margin. Tests 10,"
+    echo "19, 28 and 29 were rerun in full with it: in each, exactly the six episodes of the poses"
+    echo "that start inside the margin (23, 33, 71, 80, 92, 100) changed, and the other 114 lines"
+    echo "are the same bits. In ${PARTIAL_FILES} only the episodes of the poses that start inside"
+    echo "the margin were rerun (the fresh set's: 2, 10, 34); the other lines are the previous"
+    echo "build's, to be confirmed by a full rerun."
   fi
   echo
   sed '1,2d' "$tmp"
