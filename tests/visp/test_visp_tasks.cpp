@@ -166,17 +166,20 @@ void expect_same_trajectory(const Outcome& ours, const Outcome& visp, const char
   EXPECT_LT(dt, 1e-6) << name << ": camera position [m]";
   EXPECT_LT(dq, 1e-6) << name << ": joints [m, rad]";
 }
-}  // namespace
-
-TEST(VispTasks, CIbvsWithTrueDepthFollowsVpServoStepForStep) {
-  const ControllerFactory visp = visp_factory(Scheme::kClassicalIbvs);
+// Our law and vpServo's on every task, both on the true depths: the same
+// outcomes and the same trajectories.
+void expect_follows_vpservo(Scheme s) {
+  const ControllerFactory visp = visp_factory(s);
   for (const Task& t : kTasks) {
-    const TaskSpec spec = task(Scheme::kClassicalIbvs, t, true);
+    const TaskSpec spec = task(s, t, /*measured_depth=*/s == Scheme::kClassicalIbvs);
     const Outcome ours = run(spec, nullptr), theirs = run(spec, &visp);
     expect_same_outcome(ours, theirs, spec, t.name);
     expect_same_trajectory(ours, theirs, t.name);
   }
 }
+}  // namespace
+
+TEST(VispTasks, CIbvsWithTrueDepthFollowsVpServoStepForStep) { expect_follows_vpservo(Scheme::kClassicalIbvs); }
 
 TEST(VispTasks, CIbvsWithPropagatedDepthHasVpServosOutcomesStopsAndTimes) {
   const ControllerFactory visp = visp_factory(Scheme::kClassicalIbvs);
@@ -187,12 +190,4 @@ TEST(VispTasks, CIbvsWithPropagatedDepthHasVpServosOutcomesStopsAndTimes) {
   }
 }
 
-TEST(VispTasks, CPbvsFollowsVpServoStepForStep) {
-  const ControllerFactory visp = visp_factory(Scheme::kClassicalPbvs);
-  for (const Task& t : kTasks) {
-    const TaskSpec spec = task(Scheme::kClassicalPbvs, t, false);
-    const Outcome ours = run(spec, nullptr), theirs = run(spec, &visp);
-    expect_same_outcome(ours, theirs, spec, t.name);
-    expect_same_trajectory(ours, theirs, t.name);
-  }
-}
+TEST(VispTasks, CPbvsFollowsVpServoStepForStep) { expect_follows_vpservo(Scheme::kClassicalPbvs); }
