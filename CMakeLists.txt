@@ -34,6 +34,7 @@ enable_testing()
 add_subdirectory(model)
 add_subdirectory(firmware)
 add_subdirectory(platform)
+add_subdirectory(tests/scenario)  # verification fixtures: the board images, tests and sim tools replay them
 if(MPPI_VS_BUILD_SIM)
   add_subdirectory(sim_host)
 endif()

@@ -5,7 +5,7 @@ add_library(mppi_vs_sim STATIC src/robot_sim.cpp src/camera_sim.cpp src/task.cpp
   src/campaign_files.cpp src/campaign_report.cpp src/campaign_table.cpp src/qemu_op_count.cpp)
 find_package(Threads REQUIRED)
 target_include_directories(mppi_vs_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(mppi_vs_sim PUBLIC mppi_vs_platform Threads::Threads PRIVATE mppi_vs_warnings)
+target_link_libraries(mppi_vs_sim PUBLIC mppi_vs_platform mppi_vs_scenario Threads::Threads PRIVATE mppi_vs_warnings)
 
 add_executable(mppi_vs_sim_exe src/main.cpp)
 set_target_properties(mppi_vs_sim_exe PROPERTIES OUTPUT_NAME mppi_vs_sim)

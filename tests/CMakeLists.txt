@@ -30,7 +30,7 @@ target_link_libraries(test_firmware PRIVATE mppi_vs_firmware)
 mppi_vs_add_test(test_platform platform/test_scenario.cpp platform/test_joint_link.cpp platform/test_link_velocity_actuator.cpp
   platform/test_byte_ring.cpp
   platform/test_cmsdk_uart.cpp)
-target_link_libraries(test_platform PRIVATE mppi_vs_platform)
+target_link_libraries(test_platform PRIVATE mppi_vs_platform mppi_vs_scenario)
 
 if(MPPI_VS_BUILD_SIM)
   mppi_vs_add_test(test_sim_host sim_host/test_robot_sim.cpp sim_host/test_paper_tasks.cpp
@@ -39,7 +39,7 @@ if(MPPI_VS_BUILD_SIM)
     sim_host/test_qemu_op_count.cpp)
   target_link_libraries(test_sim_host PRIVATE mppi_vs_sim)
   target_compile_definitions(test_sim_host PRIVATE
-    MPPI_VS_SCENARIO_TABLE="${PROJECT_SOURCE_DIR}/platform/include/mppi_vs/platform/scenario/task113.inc"
+    MPPI_VS_SCENARIO_TABLE="${PROJECT_SOURCE_DIR}/tests/scenario/include/mppi_vs/scenario/task113.inc"
     MPPI_VS_CAMPAIGN_DATA="${PROJECT_SOURCE_DIR}/sim_host/data/campaign")
   add_subdirectory(cli)
 endif()

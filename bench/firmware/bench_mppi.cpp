@@ -40,10 +40,7 @@ template <class Model>
 Model make_model();
 template <>
 mppi::IbvsModel make_model<mppi::IbvsModel>() {
-  mppi::IbvsModel m;
-  m.cam_hat = kCam;
-  m.set_target(target());
-  return m;
+  return mppi::make_ibvs_model(target(), kCam);
 }
 // MPPI-IBVS with the joint-limit term on: the joints mid-range (no sample
 // reaches a limit, the common case), the map of the Afma6 there.

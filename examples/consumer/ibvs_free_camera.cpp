@@ -51,9 +51,7 @@ int main() {
   }
   target_f.cdMo = target.cdMo.cast<float>();
 
-  mppi::IbvsModel model;
-  model.cam_hat = cam.cast<float>();  // the target's desired depths need the intrinsics first
-  model.set_target(target_f);
+  const mppi::IbvsModel model = mppi::make_ibvs_model(target_f, cam.cast<float>());
   mppi::MppiParams params;        // the default profile
   params.set_bounds(0.2f, 0.7f);  // the gantry's twist saturation [m/s, rad/s]
   if (controller.configure(params, model, cam.cast<float>()) != Status::kOk) return 2;

@@ -16,7 +16,7 @@ function(mppi_vs_build_image name source linker_script)
   target_compile_definitions(${name} PRIVATE ${ARGN})
   # Every frame bounded and under 4 KiB, else the build fails.
   target_compile_options(${name} PRIVATE -fstack-usage -Wstack-usage=4096)
-  target_link_libraries(${name} PRIVATE mppi_vs_platform mppi_vs_firmware_flags)
+  target_link_libraries(${name} PRIVATE mppi_vs_platform mppi_vs_scenario mppi_vs_firmware_flags)
   target_link_options(${name} PRIVATE -T${CMAKE_CURRENT_SOURCE_DIR}/${linker_script} ${MPPI_VS_NO_HEAP_LINK}
                       -Wl,--print-memory-usage -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/${name}.map)
   add_test(NAME board.${name}.stack_usage

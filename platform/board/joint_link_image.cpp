@@ -21,9 +21,9 @@
 #include "mppi_vs/platform/board/systick_clock.hpp"
 #include "mppi_vs/platform/link_joint_encoder.hpp"
 #include "mppi_vs/platform/link_velocity_actuator.hpp"
-#include "mppi_vs/platform/scenario/configs.hpp"
-#include "mppi_vs/platform/scenario/joint_link_stream.hpp"
-#include "mppi_vs/platform/scenario/task113.inc"
+#include "mppi_vs/scenario/configs.hpp"
+#include "mppi_vs/scenario/joint_link_stream.hpp"
+#include "mppi_vs/scenario/task113.inc"
 
 namespace {
 using namespace mppi_vs;

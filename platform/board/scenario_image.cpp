@@ -15,9 +15,9 @@
 #include <type_traits>
 
 #include "mppi_vs/platform/board/systick_clock.hpp"
-#include "mppi_vs/platform/scenario/configs.hpp"
-#include "mppi_vs/platform/scenario/scheme_sweep.hpp"
-#include "mppi_vs/platform/scenario/task113.inc"
+#include "mppi_vs/scenario/configs.hpp"
+#include "mppi_vs/scenario/scheme_sweep.hpp"
+#include "mppi_vs/scenario/task113.inc"
 
 extern "C" std::uint32_t __heap_end;  // bottom of the stack region (picolibc's linker script)
 

@@ -4,7 +4,7 @@
 #include <memory>
 #include <type_traits>
 
-#include "mppi_vs/platform/scenario/scheme_sweep.hpp"
+#include "mppi_vs/scenario/scheme_sweep.hpp"
 #include "mppi_vs/sim/camera_sim.hpp"
 #include "mppi_vs/sim/robot_sim.hpp"
 

@@ -19,8 +19,7 @@ namespace mppi_vs::test {
 template <int K, int T, class Executor>
 std::vector<Vec6<float>> ibvs_closed_loop(int steps, Executor& ex, const mppi::MppiParams& p,
                                           const Pose<double>& oMc_start, const Pose<double>& oMc_goal) {
-  mppi::IbvsModel m;
-  m.set_target(target_at(oMc_goal));
+  const mppi::IbvsModel m = mppi::make_ibvs_model(target_at(oMc_goal), CameraIntrinsics<float>::paper());
   mppi::MppiController<mppi::IbvsModel, K, T, 4> c;
   EXPECT_EQ(c.configure(p, m, CameraIntrinsics<float>::paper()), Status::kOk);
   Pose<double> oMc = oMc_start;

@@ -43,10 +43,7 @@ using Loop = ControlLoop<float, Controller, StepClock, platform::MailboxFeatureS
                          platform::LatchVelocityActuator<float>>;
 
 IbvsModel model() {
-  IbvsModel m;
-  m.cam_hat = CameraIntrinsics<float>::paper();
-  m.set_target(test::target_at(paper_desired_pose_1<double>()));
-  return m;
+  return make_ibvs_model(test::target_at(paper_desired_pose_1<double>()), CameraIntrinsics<float>::paper());
 }
 
 MppiParams bounded_params() {

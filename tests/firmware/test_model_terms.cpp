@@ -36,10 +36,7 @@ std::uint32_t bits(float x) {
 template <class Model>
 Model model_with_joints(bool on) {
   Model m;
-  if constexpr (std::is_same_v<Model, IbvsModel>) {
-    m.cam_hat = CameraIntrinsics<float>::paper();
-    m.set_target(test::target_at(kGoal));
-  } else if constexpr (std::is_same_v<Model, Dvs3dModel>) {
+  if constexpr (std::is_same_v<Model, Dvs3dModel>) {
     m.set_target(test::target_at(kGoal));
   } else {
     m.set_target(test::target_at(kGoal), CameraIntrinsics<float>::paper());

@@ -26,10 +26,7 @@ using test::kGoal;
 using test::kStart;
 
 IbvsModel ibvs_model(InteractionCase c) {
-  IbvsModel m;
-  m.l_case = c;
-  m.set_target(test::target_at(kGoal));
-  return m;
+  return make_ibvs_model(test::target_at(kGoal), CameraIntrinsics<float>::paper(), c);
 }
 
 std::pair<test::ReferenceMppi::Dynamics, test::ReferenceMppi::Cost> reference_ibvs(InteractionCase l_case) {

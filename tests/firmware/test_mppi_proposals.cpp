@@ -29,11 +29,7 @@ using test::kGoal;
 using test::kStart;
 const auto kCam = CameraIntrinsics<double>::paper();
 
-IbvsModel ibvs_model() {
-  IbvsModel m;
-  m.set_target(test::target_at(kGoal));
-  return m;
-}
+IbvsModel ibvs_model() { return make_ibvs_model(test::target_at(kGoal), CameraIntrinsics<float>::paper()); }
 
 // ESS of w_k = exp(-k / lambda), k = 0..n-1, in closed form: with q = e^(-1/lambda),
 // (sum q^k)^2 / sum q^2k = (1 - q^n)(1 + q) / ((1 - q)(1 + q^n)).

@@ -78,8 +78,8 @@ TEST(NoAllocation, ControlLoopTick) {
 TEST(NoAllocation, MppiControlStepsSerialAndThreaded) {
   using Controller = mppi::MppiController<mppi::IbvsModel, 64, 20, 2>;
   static Controller c;  // static storage, as on the board
-  mppi::IbvsModel m;
-  m.set_target(test::target_at(paper_desired_pose_1<double>()));
+  mppi::IbvsModel m =
+      mppi::make_ibvs_model(test::target_at(paper_desired_pose_1<double>()), CameraIntrinsics<float>::paper());
   ASSERT_EQ(c.configure(mppi::MppiParams{}, m, CameraIntrinsics<float>::paper()), Status::kOk);
   const auto f = test::frame_at(pose_from_paper(0.44, -0.23, -1.35, 10.95, -20.48, -50.15));
   ASSERT_EQ(c.reset(f), Status::kOk);
@@ -106,8 +106,8 @@ TEST(NoAllocation, MppiControlStepsSerialAndThreaded) {
 TEST(NoAllocation, MppiLoopTickWithTheJointTermAndEncoder) {
   using Controller = mppi::MppiController<mppi::IbvsModel, 64, 20, 1>;
   static Controller c;
-  mppi::IbvsModel m;
-  m.set_target(test::target_at(paper_desired_pose_1<double>()));
+  mppi::IbvsModel m =
+      mppi::make_ibvs_model(test::target_at(paper_desired_pose_1<double>()), CameraIntrinsics<float>::paper());
   m.joints.enabled = true;
   const auto limits = afma6::JointLimits<double>::legacy();
   m.joints.set_bounds(limits, 0.02);

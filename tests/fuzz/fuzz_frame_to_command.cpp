@@ -97,9 +97,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static mppi::MppiController<mppi::IbvsModel, 32, 20> mppi_law;
   mppi::MppiParams p;
   p.set_bounds(0.5f, 0.3f);
-  mppi::IbvsModel m;
-  m.cam_hat = CameraIntrinsics<float>::paper();
-  m.set_target(target);
+  const mppi::IbvsModel m = mppi::make_ibvs_model(target, CameraIntrinsics<float>::paper());
   FUZZ_CHECK(mppi_law.configure(p, m, CameraIntrinsics<float>::paper()) == Status::kOk);
   run(mppi_law, data, size, target, 0.5f, 0.3f);
 

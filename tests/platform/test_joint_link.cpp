@@ -12,9 +12,9 @@
 #include "mppi_vs/firmware/control_loop.hpp"
 #include "mppi_vs/platform/link_joint_encoder.hpp"
 #include "mppi_vs/platform/ports.hpp"
-#include "mppi_vs/platform/scenario/configs.hpp"
-#include "mppi_vs/platform/scenario/joint_link_stream.hpp"
-#include "mppi_vs/platform/scenario/task113.inc"
+#include "mppi_vs/scenario/configs.hpp"
+#include "mppi_vs/scenario/joint_link_stream.hpp"
+#include "mppi_vs/scenario/task113.inc"
 
 using namespace mppi_vs;
 namespace jl = platform::joint_link;

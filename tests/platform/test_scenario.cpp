@@ -11,9 +11,9 @@
 #include <set>
 #include <type_traits>
 
-#include "mppi_vs/platform/scenario/configs.hpp"
-#include "mppi_vs/platform/scenario/scheme_sweep.hpp"
-#include "mppi_vs/platform/scenario/task113.inc"
+#include "mppi_vs/scenario/configs.hpp"
+#include "mppi_vs/scenario/scheme_sweep.hpp"
+#include "mppi_vs/scenario/task113.inc"
 
 using namespace mppi_vs;
 

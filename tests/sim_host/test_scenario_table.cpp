@@ -5,7 +5,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "mppi_vs/platform/scenario/configs.hpp"
+#include "mppi_vs/scenario/configs.hpp"
 #include "mppi_vs/sim/scenario_recorder.hpp"
 
 using namespace mppi_vs;

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "mppi_vs/platform/scenario/configs.hpp"
+#include "mppi_vs/scenario/configs.hpp"
 
 namespace mppi_vs::sim {
 

@@ -45,8 +45,10 @@ struct IbvsModel {
   static constexpr double kPaperLambda = kPaperLambdaIbvs;  ///< Table I's temperature [px^2]
   Status observe_joints(const afma6::Joints<double>& q) { return joints.observe(q); }
 
-  /// Takes s*, Z* from the target and precomputes the constant L(s*, Z*).
-  void set_target(const VisualTarget<float>& target) {
+  /// Takes s* [px], Z* [m] from the target and the controller's intrinsics
+  /// cam [px], and precomputes the constant L(s*, Z*), which needs both.
+  void set_target(const VisualTarget<float>& target, const CameraIntrinsics<float>& cam) {
+    cam_hat = cam;
     std::array<float, kNumPoints> Z;
     for (int i = 0; i < kNumPoints; ++i) {
       s_star[2 * i] = target.uv[i](0);
@@ -195,5 +197,16 @@ struct IbvsModel {
     }
   }
 };
+
+/// The MPPI-IBVS model of one task: the target (s*, Z*), the controller's
+/// intrinsics cam_hat [px] and the L_hat case; every other member at its
+/// default (no Z_max bound, no joint-limit term, the ancillary law's gain).
+inline IbvsModel make_ibvs_model(const VisualTarget<float>& target, const CameraIntrinsics<float>& cam_hat,
+                                 InteractionCase l_case = InteractionCase::kCurrent) {
+  IbvsModel m;
+  m.l_case = l_case;
+  m.set_target(target, cam_hat);
+  return m;
+}
 
 }  // namespace mppi_vs::mppi

@@ -12,7 +12,7 @@
 
 #include "mppi_vs/firmware/mppi/dvs3d_model.hpp"
 #include "mppi_vs/firmware/mppi/pbvs_model.hpp"
-#include "mppi_vs/platform/scenario/configs.hpp"
+#include "mppi_vs/scenario/configs.hpp"
 
 namespace mppi_vs::scenario {
 
@@ -43,13 +43,10 @@ auto with_sweep_model(SweepScheme s, const Target& target, F&& f) {
     case SweepScheme::kIbvsCase1:
     case SweepScheme::kIbvsCase2:
     case SweepScheme::kIbvsCase3: {
-      mppi::IbvsModel m;
-      m.l_case = s == SweepScheme::kIbvsCase1   ? InteractionCase::kCurrentDesiredDepth
-                 : s == SweepScheme::kIbvsCase2 ? InteractionCase::kDesired
-                                                : InteractionCase::kMean;
-      m.cam_hat = cam;
-      m.set_target(t);
-      return f(m, p);
+      const InteractionCase c = s == SweepScheme::kIbvsCase1   ? InteractionCase::kCurrentDesiredDepth
+                                : s == SweepScheme::kIbvsCase2 ? InteractionCase::kDesired
+                                                               : InteractionCase::kMean;
+      return f(mppi::make_ibvs_model(t, cam, c), p);
     }
     case SweepScheme::kDvs3d: {
       mppi::Dvs3dModel m;

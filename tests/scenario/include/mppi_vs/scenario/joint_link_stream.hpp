@@ -10,7 +10,7 @@
 #include <cstdint>
 
 #include "mppi_vs/platform/joint_link.hpp"
-#include "mppi_vs/platform/scenario/replay.hpp"
+#include "mppi_vs/scenario/replay.hpp"
 
 namespace mppi_vs::scenario {
 

@@ -8,7 +8,7 @@
 
 #include "mppi_vs/firmware/mppi/controller.hpp"
 #include "mppi_vs/firmware/mppi/ibvs_model.hpp"
-#include "mppi_vs/platform/scenario/replay.hpp"
+#include "mppi_vs/scenario/replay.hpp"
 
 namespace mppi_vs::scenario {
 
@@ -47,10 +47,7 @@ template <class Controller>
 Status configure_ibvs_case0(Controller& c, const Target& target, bool joint_term = false,
                             const mppi::MppiParams& params = mppi::paper_params()) {
   const auto cam = CameraIntrinsics<float>::paper();
-  mppi::IbvsModel m;
-  m.l_case = InteractionCase::kCurrent;
-  m.cam_hat = cam;
-  m.set_target(target_of(target));
+  mppi::IbvsModel m = mppi::make_ibvs_model(target_of(target), cam, InteractionCase::kCurrent);
   m.joints.enabled = joint_term;
   m.joints.set_bounds(afma6::JointLimits<double>::legacy(), 0.02);
   return c.configure(params, m, cam);
