@@ -1,10 +1,10 @@
 #include "campaign_cli.hpp"
 
 #include <algorithm>
-#include <cerrno>
-#include <cmath>
-#include <cstdlib>
 #include <thread>
+
+#include "cli11_flags.hpp"
+#include "mppi_vs/sim/text_numbers.hpp"
 
 namespace mppi_vs::sim {
 
@@ -78,22 +78,17 @@ cannot be written, 2 on bad arguments or data files.
 
 namespace {
 
-bool to_int(const char* s, int lo, int hi, int& out) {
-  if (!s) return false;
-  char* end = nullptr;
-  errno = 0;
-  const long v = std::strtol(s, &end, 10);
-  if (end == s || *end != '\0' || errno != 0 || v < lo || v > hi) return false;
-  out = static_cast<int>(v);
-  return true;
-}
+using V = FlagValues;
 
-bool parse_shard(const std::string& s, CampaignOptions& opt) {
+bool parse_shard(const V& v, CampaignOptions& opt) {
+  const std::string s = v.size() == 1 ? v[0] : "";
   const auto slash = s.find('/');
-  if (slash == std::string::npos) return false;
-  const std::string a = s.substr(0, slash), b = s.substr(slash + 1);
-  return to_int(a.c_str(), 1, 1000000, opt.shard_index) && to_int(b.c_str(), 1, 1000000, opt.shard_count) &&
-         opt.shard_index <= opt.shard_count;
+  long i = 0, n = 0;
+  if (slash == std::string::npos || !parse_integer(s.substr(0, slash), 1, 1000000, i) ||
+      !parse_integer(s.substr(slash + 1), 1, 1000000, n) || i > n)
+    return false;
+  opt.shard_index = static_cast<int>(i), opt.shard_count = static_cast<int>(n);
+  return true;
 }
 
 // Without leading and trailing blanks: the flags are compared byte for byte
@@ -103,39 +98,51 @@ std::string trimmed(const std::string& s) {
   return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
 }
 
-// One flag with its value; "" or an error.
-std::string apply(const std::string& flag, const char* value, CampaignOptions& opt) {
-  const std::string v = value ? value : "";
-  if (flag == "--tests-file")
-    opt.tests_path = v;
-  else if (flag == "--poses-file")
-    opt.poses_path = v;
-  else if (flag == "--tests")
-    opt.test_set = v;
-  else if (flag == "--poses")
-    opt.pose_set = v;
-  else if (flag == "--extra" && std::any_of(v.begin(), v.end(), [](char c) {
-             return c == '"' || c == '\\' || c == '`' || static_cast<unsigned char>(c) < 0x20;
-           }))
-    return "--extra flags may not hold '\"', '\\', '`' or control characters (they go into the JSON lines and the "
-           "report as they are)";
-  else if (flag == "--extra")
-    opt.extra_args = trimmed(v);
-  else if (flag == "--out")
-    opt.out_path = v;
-  else if (flag == "--report")
-    opt.report_path = v;
-  else if (flag == "--jobs")
-    return to_int(value, 1, 1024, opt.jobs) ? "" : "--jobs expects 1..1024";
-  else if (flag == "--shard")
-    return parse_shard(v, opt) ? "" : "--shard expects i/N with 1 <= i <= N";
-  else if (flag == "--hold") {
-    char* end = nullptr;
-    opt.hold_s = value ? std::strtod(value, &end) : -1.0;
-    return value && *end == '\0' && opt.hold_s >= 0.0 && opt.hold_s <= 1e4 ? "" : "--hold expects seconds in [0, 1e4]";
-  } else
-    return "unknown argument '" + flag + "'";
-  return v.empty() ? flag + " expects a value" : "";
+// They go into the JSON lines and the report as they are.
+bool printable_flags(const std::string& s) {
+  return std::none_of(s.begin(), s.end(),
+                      [](char c) { return c == '"' || c == '\\' || c == '`' || static_cast<unsigned char>(c) < 0x20; });
+}
+
+void add_text_flag(CLI::App& app, const std::string& name, std::string& out) {
+  add_valued_flag(app, name, 1, [&out, name](const V& v) {
+    if (v.size() != 1 || v[0].empty()) return name + " expects a value";
+    return out = v[0], std::string();
+  });
+}
+
+void add_campaign_flags(CLI::App& app, CampaignOptions& opt) {
+  add_text_flag(app, "--tests-file", opt.tests_path);
+  add_text_flag(app, "--poses-file", opt.poses_path);
+  add_text_flag(app, "--tests", opt.test_set);
+  add_text_flag(app, "--poses", opt.pose_set);
+  add_text_flag(app, "--out", opt.out_path);
+  add_text_flag(app, "--report", opt.report_path);
+  // Its value is mppi_vs_sim flags, "--samples 32 ...": one word that CLI11
+  // must take even though it starts with "--" (expected 1, not 0..1).
+  add_valued_flag(app, "--extra", 1, [&opt](const V& v) -> std::string {
+    if (!printable_flags(v.at(0)))
+      return "--extra flags may not hold '\"', '\\', '`' or control characters (they go into the JSON lines and the "
+             "report as they are)";
+    if (v[0].empty()) return "--extra expects a value";
+    return opt.extra_args = trimmed(v[0]), std::string();
+  })->expected(1);
+  add_valued_flag(app, "--jobs", 1, [&opt](const V& v) {
+    long n = 0;
+    if (v.size() != 1 || !parse_integer(v[0], 1, 1024, n)) return std::string("--jobs expects 1..1024");
+    return opt.jobs = static_cast<int>(n), std::string();
+  });
+  add_valued_flag(app, "--shard", 1,
+                  [&opt](const V& v) { return parse_shard(v, opt) ? "" : "--shard expects i/N with 1 <= i <= N"; });
+  add_valued_flag(app, "--hold", 1, [&opt](const V& v) {
+    const bool ok = v.size() == 1 && parse_double(v[0], opt.hold_s) && opt.hold_s >= 0.0 && opt.hold_s <= 1e4;
+    return ok ? "" : "--hold expects seconds in [0, 1e4]";
+  });
+  add_switch(app, "--merge", [&opt] { opt.merge = true; });
+  add_switch(app, "--no-early-stop", [&opt] { opt.early_stop = false; });
+  add_switch(app, "--progress", [&opt] { opt.progress = true; });
+  add_switch(app, "--quiet", [&opt] { opt.progress = false; });
+  app.add_option("inputs", opt.inputs);  // --merge's files
 }
 
 }  // namespace
@@ -144,22 +151,12 @@ CliParse parse_campaign_cli(int argc, char** argv, CampaignOptions& opt, std::st
   opt.tests_path = std::string(MPPI_VS_CAMPAIGN_DATA) + "/tests.csv";
   opt.poses_path = std::string(MPPI_VS_CAMPAIGN_DATA) + "/poses.csv";
   opt.jobs = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  for (int i = 1; i < argc; ++i) {
-    const std::string flag = argv[i];
-    if (flag == "--help" || flag == "-h") return CliParse::kHelp;
-    if (flag == "--merge")
-      opt.merge = true;
-    else if (flag == "--no-early-stop")
-      opt.early_stop = false;
-    else if (flag == "--progress")
-      opt.progress = true;
-    else if (flag == "--quiet")
-      opt.progress = false;
-    else if (opt.merge && flag.rfind("--", 0) != 0)
-      opt.inputs.push_back(flag);
-    else if (!(err = apply(flag, i + 1 < argc ? argv[++i] : nullptr, opt)).empty())
-      return CliParse::kError;
-  }
+  CLI::App app;
+  prepare_app(app);
+  add_campaign_flags(app, opt);
+  const CliParse parsed = parse_flags_with(app, V(argv + 1, argv + argc), err);
+  if (parsed != CliParse::kOk) return parsed;
+  if (!opt.merge && !opt.inputs.empty()) return err = "unknown argument '" + opt.inputs.front() + "'", CliParse::kError;
   if (opt.merge && (opt.inputs.empty() || opt.report_path.empty()))
     return err = "--merge needs --report FILE and at least one JSON-line file", CliParse::kError;
   if (!opt.merge && !opt.report_path.empty() && opt.out_path.empty())

@@ -1,75 +1,53 @@
 // Episode records (JSON lines) and the campaign's Markdown report (campaign.hpp).
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <map>
+#include <nlohmann/json.hpp>
 
 #include "mppi_vs/sim/campaign.hpp"
+#include "mppi_vs/sim/text_numbers.hpp"
 
 namespace mppi_vs::sim {
 
 namespace {
 
-std::string num(double x, const char* fmt = "%.9g") {
-  if (!std::isfinite(x)) return "null";
-  char buf[40];
-  std::snprintf(buf, sizeof buf, fmt, x);
-  return buf;
-}
+using Json = nlohmann::ordered_json;  // keeps the fields in the order written
 
-// The raw text of "key": in a flat JSON object (up to the next ',' or '}'),
-// without quotes for strings; nullopt if absent.
-std::optional<std::string> field(const std::string& line, const std::string& key) {
-  const std::string k = "\"" + key + "\":";
-  const auto at = line.find(k);
-  if (at == std::string::npos) return std::nullopt;
-  size_t b = at + k.size();
-  if (b < line.size() && line[b] == '"') {
-    const auto e = line.find('"', b + 1);
-    if (e == std::string::npos) return std::nullopt;
-    return line.substr(b + 1, e - b - 1);
-  }
-  const auto e = line.find_first_of(",}", b);
-  if (e == std::string::npos) return std::nullopt;
-  return line.substr(b, e - b);
-}
-
-// A string value: it must be quoted (found by the fuzzer: "failure":x"none").
-std::optional<std::string> quoted_field(const std::string& line, const std::string& key) {
-  const std::string k = "\"" + key + "\":\"";
-  const auto at = line.find(k);
-  if (at == std::string::npos) return std::nullopt;
-  const auto b = at + k.size(), e = line.find('"', b);
-  if (e == std::string::npos) return std::nullopt;
-  return line.substr(b, e - b);
-}
-
-bool get_int(const std::string& line, const char* key, int& out) {
-  const auto v = field(line, key);
-  if (!v) return false;
-  char* end = nullptr;
-  out = static_cast<int>(std::strtol(v->c_str(), &end, 10));
-  return !v->empty() && *end == '\0';
-}
-
-bool get_double(const std::string& line, const char* key, double& out) {
-  const auto v = field(line, key);
-  if (!v) return false;
-  char* end = nullptr;
-  out = std::strtod(v->c_str(), &end);
-  return !v->empty() && *end == '\0' && std::isfinite(out);
-}
-
-bool get_bool(const std::string& line, const char* key, bool& out) {
-  const auto v = field(line, key);
-  if (!v || (*v != "true" && *v != "false")) return false;
-  out = *v == "true";
+bool get_int(const Json& j, const char* key, int& out) {
+  const auto it = j.find(key);
+  if (it == j.end() || !it->is_number_integer()) return false;
+  if (it->is_number_unsigned() ? it->get<std::uint64_t>() > std::numeric_limits<int>::max()
+                               : it->get<std::int64_t>() < std::numeric_limits<int>::min() ||
+                                     it->get<std::int64_t>() > std::numeric_limits<int>::max())
+    return false;
+  out = it->get<int>();
   return true;
 }
 
-const char* tf(bool b) { return b ? "true" : "false"; }
+bool get_double(const Json& j, const char* key, double& out) {
+  const auto it = j.find(key);
+  if (it == j.end() || !it->is_number()) return false;
+  out = it->get<double>();
+  return std::isfinite(out);
+}
+
+bool get_bool(const Json& j, const char* key, bool& out) {
+  const auto it = j.find(key);
+  if (it == j.end() || !it->is_boolean()) return false;
+  out = it->get<bool>();
+  return true;
+}
+
+std::optional<std::string> get_string(const Json& j, const char* key) {
+  const auto it = j.find(key);
+  if (it == j.end() || !it->is_string()) return std::nullopt;
+  return it->get<std::string>();
+}
 
 }  // namespace
 
@@ -99,56 +77,60 @@ EpisodeRecord make_record(const EpisodeKey& key, const TaskSpec& spec, const Epi
 }
 
 std::string to_json_line(const EpisodeRecord& r) {
-  std::string s = "{\"test\":" + std::to_string(r.key.test) + ",\"pose\":" + std::to_string(r.key.pose);
-  s += ",\"scheme\":\"" + r.scheme + "\",\"success\":" + tf(r.success) + ",\"failure\":\"" + r.failure + "\"";
-  s += ",\"r_lm\":" + std::string(tf(r.r_lm)) + ",\"p_out\":" + tf(r.p_out) + ",\"r_jl\":" + tf(r.r_jl);
-  s += ",\"joint_limit_stop_steps\":" + std::to_string(r.joint_limit_stop_steps);
-  s += ",\"convergence_time_s\":" + (r.convergence_time_s ? num(*r.convergence_time_s) : std::string("null"));
-  s += ",\"final_translation_error_m\":" + num(r.final_translation_error_m);
-  s += ",\"final_rotation_error_deg\":" + num(r.final_rotation_error_deg);
-  s += ",\"steps\":" + std::to_string(r.steps) + ",\"stopped_early\":" + tf(r.stopped_early);
-  s += ",\"commands_finite\":" + std::string(tf(r.commands_finite)) + ",\"max_abs_v\":" + num(r.max_abs_v) +
-       ",\"max_abs_w\":" + num(r.max_abs_w) + ",\"faulted_steps\":" + std::to_string(r.faulted_steps);
-  // Only when set, so that the paper-parameter lines keep their bytes; the
-  // flags hold no '"' or '\\' (the command line refuses them).
-  if (!r.extra.empty()) s += ",\"extra\":\"" + r.extra + "\"";
-  s += ",\"wall_s\":" + num(r.wall_s, "%.3f") + "}";
-  return s;
+  Json j;
+  j["test"] = r.key.test;
+  j["pose"] = r.key.pose;
+  j["scheme"] = r.scheme;
+  j["success"] = r.success;
+  j["failure"] = r.failure;
+  j["r_lm"] = r.r_lm;
+  j["p_out"] = r.p_out;
+  j["r_jl"] = r.r_jl;
+  j["joint_limit_stop_steps"] = r.joint_limit_stop_steps;
+  j["convergence_time_s"] = r.convergence_time_s ? Json(to_9_digits(*r.convergence_time_s)) : Json(nullptr);
+  j["final_translation_error_m"] = to_9_digits(r.final_translation_error_m);
+  j["final_rotation_error_deg"] = to_9_digits(r.final_rotation_error_deg);
+  j["steps"] = r.steps;
+  j["stopped_early"] = r.stopped_early;
+  j["commands_finite"] = r.commands_finite;
+  j["max_abs_v"] = to_9_digits(r.max_abs_v);
+  j["max_abs_w"] = to_9_digits(r.max_abs_w);
+  j["faulted_steps"] = r.faulted_steps;
+  if (!r.extra.empty()) j["extra"] = r.extra;      // only when set: the paper-parameter lines have none
+  j["wall_s"] = std::round(r.wall_s * 1e3) / 1e3;  // [s], to the millisecond
+  return j.dump(-1, ' ', false, Json::error_handler_t::replace);
 }
 
 bool parse_json_line(const std::string& line, EpisodeRecord& r) {
   r = EpisodeRecord{};  // the optional fields default when absent
-  const auto scheme = quoted_field(line, "scheme"), failure = quoted_field(line, "failure");
-  const auto conv = field(line, "convergence_time_s");
-  if (!scheme || !failure || !conv || !parse_scheme(*scheme)) return false;
+  const Json j = Json::parse(line, nullptr, /*allow_exceptions=*/false);
+  if (!j.is_object()) return false;
+  const auto scheme = get_string(j, "scheme"), failure = get_string(j, "failure");
+  if (!scheme || !failure || !parse_scheme(*scheme)) return false;
   if (*failure != "none" && *failure != "r_lm" && *failure != "p_out" && *failure != "r_jl") return false;
   r.scheme = *scheme;
   r.failure = *failure;
+  const auto conv = j.find("convergence_time_s");
   double t = 0.0;
-  if (*conv == "null") {
-    r.convergence_time_s.reset();
-  } else if (get_double(line, "convergence_time_s", t)) {
-    r.convergence_time_s = t;
-  } else {
-    return false;
-  }
+  if (conv == j.end() || !(conv->is_null() || get_double(j, "convergence_time_s", t))) return false;
+  if (!conv->is_null()) r.convergence_time_s = t;
   // Optional fields, for older files: the --extra flags (absent: none), and
   // those added with the fault runs.
-  if (field(line, "extra")) {
-    const auto extra = quoted_field(line, "extra");
+  if (j.contains("extra")) {
+    const auto extra = get_string(j, "extra");
     if (!extra || extra->empty()) return false;
     r.extra = *extra;
   }
-  if (field(line, "commands_finite") &&
-      !(get_bool(line, "commands_finite", r.commands_finite) && get_double(line, "max_abs_v", r.max_abs_v) &&
-        get_double(line, "max_abs_w", r.max_abs_w) && get_int(line, "faulted_steps", r.faulted_steps)))
+  if (j.contains("commands_finite") &&
+      !(get_bool(j, "commands_finite", r.commands_finite) && get_double(j, "max_abs_v", r.max_abs_v) &&
+        get_double(j, "max_abs_w", r.max_abs_w) && get_int(j, "faulted_steps", r.faulted_steps)))
     return false;
-  return get_int(line, "test", r.key.test) && get_int(line, "pose", r.key.pose) &&
-         get_bool(line, "success", r.success) && get_bool(line, "r_lm", r.r_lm) && get_bool(line, "p_out", r.p_out) &&
-         get_bool(line, "r_jl", r.r_jl) && get_int(line, "joint_limit_stop_steps", r.joint_limit_stop_steps) &&
-         get_double(line, "final_translation_error_m", r.final_translation_error_m) &&
-         get_double(line, "final_rotation_error_deg", r.final_rotation_error_deg) && get_int(line, "steps", r.steps) &&
-         get_bool(line, "stopped_early", r.stopped_early) && get_double(line, "wall_s", r.wall_s);
+  return get_int(j, "test", r.key.test) && get_int(j, "pose", r.key.pose) && get_bool(j, "success", r.success) &&
+         get_bool(j, "r_lm", r.r_lm) && get_bool(j, "p_out", r.p_out) && get_bool(j, "r_jl", r.r_jl) &&
+         get_int(j, "joint_limit_stop_steps", r.joint_limit_stop_steps) &&
+         get_double(j, "final_translation_error_m", r.final_translation_error_m) &&
+         get_double(j, "final_rotation_error_deg", r.final_rotation_error_deg) && get_int(j, "steps", r.steps) &&
+         get_bool(j, "stopped_early", r.stopped_early) && get_double(j, "wall_s", r.wall_s);
 }
 
 bool read_records(const std::vector<std::string>& paths, std::vector<EpisodeRecord>& out, std::string& err) {

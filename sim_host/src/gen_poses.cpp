@@ -12,12 +12,15 @@
 // the 640 x 480 image. The paper's published tasks take their own ids
 // (#12, #15, #45, #100, #113), so the report and plots can name them.
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
+#include <limits>
+#include <string>
 
+#include "cli11_flags.hpp"
 #include "mppi_vs/firmware/rng.hpp"
 #include "mppi_vs/sim/camera_sim.hpp"
 #include "mppi_vs/sim/robot_sim.hpp"
+#include "mppi_vs/sim/text_numbers.hpp"
 
 namespace {
 
@@ -59,14 +62,29 @@ void draw(Xorshift128Plus& rng, double* p) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  using mppi_vs::sim::FlagValues;
   unsigned long seed = 2026, count = 120;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--seed"))
-      seed = std::strtoul(argv[i + 1], nullptr, 10);
-    else if (!std::strcmp(argv[i], "--count"))
-      count = std::strtoul(argv[i + 1], nullptr, 10);
+  CLI::App app;
+  mppi_vs::sim::prepare_app(app);
+  mppi_vs::sim::add_valued_flag(app, "--seed", 1, [&seed](const FlagValues& v) {
+    long n = 0;
+    if (v.size() != 1 || !mppi_vs::sim::parse_integer(v[0], 0, std::numeric_limits<long>::max(), n))
+      return std::string("--seed expects a non-negative integer");
+    return seed = static_cast<unsigned long>(n), std::string();
+  });
+  mppi_vs::sim::add_valued_flag(app, "--count", 1, [&count](const FlagValues& v) {
+    long n = 0;
+    if (v.size() != 1 || !mppi_vs::sim::parse_integer(v[0], 113, 100000, n))
+      return std::string("--count in 113..100000");
+    return count = static_cast<unsigned long>(n), std::string();
+  });
+  std::string err;
+  switch (mppi_vs::sim::parse_flags_with(app, FlagValues(argv + 1, argv + argc), err)) {
+    case mppi_vs::sim::CliParse::kHelp:
+      return std::puts("usage: mppi_vs_gen_poses [--seed N] [--count N (113..100000)] > poses.csv"), 0;
+    case mppi_vs::sim::CliParse::kError: return std::fprintf(stderr, "mppi_vs_gen_poses: %s\n", err.c_str()), 2;
+    case mppi_vs::sim::CliParse::kOk: break;
   }
-  if (count < 113 || count > 100000) return std::fprintf(stderr, "mppi_vs_gen_poses: --count in 113..100000\n"), 2;
   Xorshift128Plus rng(seed);
   std::printf("# Initial camera poses oPc of the campaign: mppi_vs_gen_poses --seed %lu --count %lu\n", seed, count);
   std::printf("# (sim_host/src/gen_poses.cpp documents the distribution). Paper tasks at ids 12, 15, 45, 100, 113.\n");

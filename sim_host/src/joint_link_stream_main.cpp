@@ -10,16 +10,18 @@
 //     the requests and commands in order, every frame good, and the commands
 //     decoded from the line must hash to the joint-term image's value.
 //     Prints MATCH and exits 0 if so.
+#include <CLI/CLI.hpp>
 #include <cinttypes>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <string>
 #include <vector>
 
-#include "mppi_vs/platform/scenario/configs.hpp"
-#include "mppi_vs/platform/scenario/joint_link_stream.hpp"
-#include "mppi_vs/platform/scenario/task113.inc"
+#include "mppi_vs/scenario/configs.hpp"
+#include "mppi_vs/scenario/joint_link_stream.hpp"
+#include "mppi_vs/scenario/task113.inc"
 
 namespace {
 using namespace mppi_vs;
@@ -58,8 +60,18 @@ int check_output(const char* path) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc == 2 && std::strcmp(argv[1], "--check") != 0) return write_stream(argv[1]);
-  if (argc == 3 && std::strcmp(argv[1], "--check") == 0) return check_output(argv[2]);
+  std::string stream_path, check_path;
+  CLI::App app;
+  app.add_option("--check", check_path);
+  app.add_option("stream", stream_path);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() != 0) std::fprintf(stderr, "mppi_vs_joint_link_stream: %s\n", e.what());
+    stream_path.clear(), check_path.clear();
+  }
+  if (!stream_path.empty() && check_path.empty()) return write_stream(stream_path.c_str());
+  if (stream_path.empty() && !check_path.empty()) return check_output(check_path.c_str());
   std::fprintf(stderr, "usage: mppi_vs_joint_link_stream STREAM.bin | --check BOARD_OUTPUT.bin\n");
   return 2;
 }

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "cli11_flags.hpp"
 #include "mppi_vs/qemu_op_count.hpp"
 
 namespace {
@@ -40,13 +41,22 @@ std::vector<Run> read_report(const char* path) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 3 || std::string(argv[1]) != "--report") {
+  std::string report_path;
+  CLI::App app;
+  mppi_vs::sim::prepare_app(app);
+  mppi_vs::sim::add_valued_flag(app, "--report", 1, [&report_path](const mppi_vs::sim::FlagValues& v) {
+    return v.size() == 1 && !v[0].empty() ? (report_path = v[0], std::string()) : "--report expects a file name";
+  });
+  std::string err;
+  const auto parsed = mppi_vs::sim::parse_flags_with(app, mppi_vs::sim::FlagValues(argv + 1, argv + argc), err);
+  if (parsed != mppi_vs::sim::CliParse::kOk || report_path.empty()) {
+    if (!err.empty()) std::fprintf(stderr, "mppi_vs_m7_cycles: %s\n", err.c_str());
     std::fprintf(stderr, "usage: mppi_vs_m7_cycles --report IMAGE_OUTPUT < QEMU_EXEC_LOG\n");
-    return 2;
+    return parsed == mppi_vs::sim::CliParse::kHelp ? 0 : 2;
   }
   std::ios::sync_with_stdio(false);  // tens of millions of log lines
   const std::vector<mppi_vs::sim::OpCounts> segments = mppi_vs::sim::count_ops_by_segment(std::cin, "printf");
-  const std::vector<Run> runs = read_report(argv[2]);
+  const std::vector<Run> runs = read_report(report_path.c_str());
   // A controller run is millions of instructions; a report line a few thousand.
   std::vector<mppi_vs::sim::OpCounts> work;
   for (const auto& s : segments)

@@ -8,6 +8,7 @@
 //   mppi_vs_plot histogram OUT_PREFIX FILE.jsonl...
 //       from campaign records: OUT_PREFIX-SCHEME.svg, the convergence-time
 //       histogram of each scheme's successful episodes (2 s bins)
+#include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -156,23 +157,33 @@ int histograms(const std::string& prefix, const std::vector<std::string>& inputs
 
 int main(int argc, char** argv) {
   using namespace mppi_vs::sim;
-  const std::string mode = argc > 1 ? argv[1] : "";
-  if (mode == "task" && (argc == 4 || argc == 5)) {
-    Table t;
-    if (!read_csv(argv[2], t)) return std::fprintf(stderr, "mppi_vs_plot: cannot read trajectory %s\n", argv[2]), 1;
-    const std::string p = argv[3];
-    const bool pc2 = argc == 5 && std::string(argv[4]) == "pc2";
-    const bool ok = image_plot(t, p + "-image.svg", pc2) && camera_plot(t, p + "-camera3d.svg") &&
-                    velocity_plot(t, p + "-velocity.svg") && error_plot(t, p + "-error.svg");
-    return ok ? 0 : (std::fprintf(stderr, "mppi_vs_plot: cannot write %s-*.svg\n", p.c_str()), 1);
-  }
-  if (mode == "histogram" && argc >= 4) return histograms(argv[2], std::vector<std::string>(argv + 3, argv + argc));
-  std::fputs(
+  const char* usage =
       "Usage: mppi_vs_plot task TRAJ.csv OUT_PREFIX [pc2]\n"
       "       mppi_vs_plot histogram OUT_PREFIX FILE.jsonl...\n"
       "task: image-point trajectories (with the image border and the desired points), the camera's 3D\n"
       "trajectory, the six velocity components and the feature error, from mppi_vs_sim --trajectory.\n"
-      "histogram: the convergence-time histogram of each scheme's successful campaign episodes.\n",
-      stderr);
-  return mode == "--help" ? 0 : 2;
+      "histogram: the convergence-time histogram of each scheme's successful campaign episodes.\n";
+  CLI::App app;
+  app.require_subcommand(1);
+  std::string traj, prefix, desired;
+  std::vector<std::string> files;
+  CLI::App* task = app.add_subcommand("task");
+  task->add_option("traj", traj)->required();
+  task->add_option("prefix", prefix)->required();
+  task->add_option("desired", desired)->check(CLI::IsMember({"pc2"}));
+  CLI::App* histogram = app.add_subcommand("histogram");
+  histogram->add_option("prefix", prefix)->required();
+  histogram->add_option("files", files)->required();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    std::fputs(usage, e.get_exit_code() == 0 ? stdout : stderr);
+    return e.get_exit_code() == 0 ? 0 : 2;
+  }
+  if (histogram->parsed()) return histograms(prefix, files);
+  Table t;
+  if (!read_csv(traj, t)) return std::fprintf(stderr, "mppi_vs_plot: cannot read trajectory %s\n", traj.c_str()), 1;
+  const bool ok = image_plot(t, prefix + "-image.svg", desired == "pc2") && camera_plot(t, prefix + "-camera3d.svg") &&
+                  velocity_plot(t, prefix + "-velocity.svg") && error_plot(t, prefix + "-error.svg");
+  return ok ? 0 : (std::fprintf(stderr, "mppi_vs_plot: cannot write %s-*.svg\n", prefix.c_str()), 1);
 }

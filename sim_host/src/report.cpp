@@ -1,6 +1,11 @@
 #include "mppi_vs/sim/report.hpp"
 
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+
+#include "mppi_vs/sim/text_numbers.hpp"
 
 namespace mppi_vs::sim {
 
@@ -12,33 +17,38 @@ std::string num(double x) {
   return buf;
 }
 const char* flag(bool b) { return b ? "1" : "0"; }
+
 }  // namespace
 
 std::string summary_json(const TaskSpec& spec, const EpisodeResult& r) {
-  std::string s = "{";
-  s += "\"scheme\":\"" + std::string(scheme_name(spec.scheme)) + "\"";
-  if (is_image_based(spec.scheme)) s += ",\"case\":" + std::to_string(static_cast<int>(spec.l_case));
-  s += ",\"lambda\":" + num(effective_lambda(spec));
+  nlohmann::ordered_json j;  // the fields in this order
+  j["scheme"] = scheme_name(spec.scheme);
+  if (is_image_based(spec.scheme)) j["case"] = static_cast<int>(spec.l_case);
+  j["lambda"] = to_9_digits(effective_lambda(spec));
   if (is_mppi(spec.scheme)) {
-    s += ",\"samples\":" + std::to_string(spec.mppi.samples) + ",\"horizon\":" + std::to_string(spec.mppi.horizon);
-    s += ",\"threads\":" + std::to_string(spec.mppi.threads) + ",\"seed\":" + std::to_string(spec.mppi.seed);
+    j["samples"] = spec.mppi.samples;
+    j["horizon"] = spec.mppi.horizon;
+    j["threads"] = spec.mppi.threads;
+    j["seed"] = spec.mppi.seed;
   }
-  s += ",\"converged\":" + std::string(r.converged ? "true" : "false");
-  s += ",\"convergence_time_s\":" + (r.convergence_time_s ? num(*r.convergence_time_s) : std::string("null"));
-  s += ",\"r_lm\":" + std::string(flag(r.r_lm)) + ",\"p_out\":" + flag(r.p_out) + ",\"r_jl\":" + flag(r.r_jl);
-  s += ",\"joint_limit_stop_steps\":" + std::to_string(r.joint_limit_stop_steps);
-  s += ",\"success\":" + std::string(r.success ? "true" : "false");
-  s += ",\"final_translation_error_m\":" + num(r.final_translation_error_m);
-  s += ",\"final_rotation_error_deg\":" + num(r.final_rotation_error_deg);
-  s += ",\"final_feature_error\":" + num(r.final_feature_error);
-  s += ",\"steps\":" + std::to_string(r.steps);
-  s += ",\"commands_finite\":" + std::string(r.commands_finite ? "true" : "false");
-  s += ",\"max_abs_v\":" + num(r.max_abs_v) + ",\"max_abs_w\":" + num(r.max_abs_w);
-  s += ",\"faulted_steps\":" + std::to_string(r.faulted_steps);
-  s += ",\"max_compute_ms\":" + num(r.max_compute_ms);
-  s += ",\"duration_s\":" + num(spec.duration_s);
-  s += "}";
-  return s;
+  j["converged"] = r.converged;
+  j["convergence_time_s"] = r.convergence_time_s ? nlohmann::ordered_json(to_9_digits(*r.convergence_time_s)) : nullptr;
+  j["r_lm"] = r.r_lm ? 1 : 0;  // 0/1 flags, as in the paper's table
+  j["p_out"] = r.p_out ? 1 : 0;
+  j["r_jl"] = r.r_jl ? 1 : 0;
+  j["joint_limit_stop_steps"] = r.joint_limit_stop_steps;
+  j["success"] = r.success;
+  j["final_translation_error_m"] = to_9_digits(r.final_translation_error_m);
+  j["final_rotation_error_deg"] = to_9_digits(r.final_rotation_error_deg);
+  j["final_feature_error"] = to_9_digits(r.final_feature_error);
+  j["steps"] = r.steps;
+  j["commands_finite"] = r.commands_finite;
+  j["max_abs_v"] = to_9_digits(r.max_abs_v);
+  j["max_abs_w"] = to_9_digits(r.max_abs_w);
+  j["faulted_steps"] = r.faulted_steps;
+  j["max_compute_ms"] = to_9_digits(r.max_compute_ms);
+  j["duration_s"] = to_9_digits(spec.duration_s);
+  return j.dump();
 }
 
 void write_trajectory_csv(std::ostream& os, const std::vector<TrajectorySample>& traj) {

@@ -14,13 +14,32 @@ add_test(NAME cli.task45_cibvs_joint_limit COMMAND ${sim} --scheme c-ibvs
                                                    --init 0.115 -0.197 -1.311 1.67 -19.58 -109.34)
 set_tests_properties(cli.task45_cibvs_joint_limit PROPERTIES PASS_REGULAR_EXPRESSION "\"r_jl\":1")
 
-# Bad arguments: a message and exit code 2.
-foreach(bad "--scheme;nope;${task113}" "--scheme;c-ibvs" "--scheme;c-ibvs;--init;1;2" "--scheme;c-ibvs;--lambda;-1;${task113}"
-            "--scheme;c-ibvs;--case;7;${task113}" "--bogus" "--scheme;c-ibvs;--init;0;0;5;0;0;0"
-            "--scheme;c-ibvs;--depth;exact;${task113}" "--scheme;c-pbvs;--depth;true;${task113}")
-  string(MAKE_C_IDENTIFIER "${bad}" id)
-  add_test(NAME cli.bad_args_${id} COMMAND sh -c "\"$0\" \"$@\" 2>&1; test $? -eq 2" ${sim} ${bad})
-endforeach()
+# A bad command line: exit code 2 and the message the user reads (a fixed
+# string, not a pattern).
+function(cli_bad exe name message)
+  add_test(NAME cli.${name} COMMAND sh -c
+    "msg=$1; shift; out=$(\"$0\" \"$@\" 2>&1); rc=$?; printf '%s\\n' \"$out\"; test $rc -eq 2 && printf '%s' \"$out\" | grep -qF -- \"$msg\""
+    ${exe} "${message}" ${ARGN})
+endfunction()
+
+cli_bad(${sim} bad_scheme "--scheme expects c-ibvs, c-3dvs, c-pbvs, mppi-ibvs, mppi-3dvs or mppi-pbvs" --scheme nope ${task113})
+cli_bad(${sim} no_init "--init is required" --scheme c-ibvs)
+cli_bad(${sim} no_scheme "--scheme is required" ${task113})
+cli_bad(${sim} init_two_numbers "--init expects 6 numbers: tx ty tz [m] tux tuy tuz [deg]" --scheme c-ibvs --init 1 2)
+cli_bad(${sim} init_seven_numbers "unknown argument '7'" --scheme c-ibvs --init 1 2 3 4 5 6 7)
+cli_bad(${sim} negative_lambda "--lambda expects a number > 0" --scheme c-ibvs --lambda -1 ${task113})
+cli_bad(${sim} lambda_without_value "--lambda expects a number > 0" --scheme c-ibvs ${task113} --lambda)
+cli_bad(${sim} lambda_overflows "--lambda expects a number > 0" --scheme c-ibvs ${task113} --lambda 1e999)
+cli_bad(${sim} case_7 "--case expects 0, 1, 2 or 3" --scheme c-ibvs --case 7 ${task113})
+cli_bad(${sim} unknown_flag "unknown argument '--bogus'" --scheme c-ibvs ${task113} --bogus 3)
+cli_bad(${sim} unreachable_pose "initial pose is outside the Afma6 joint limits" --scheme c-ibvs --init 0 0 5 0 0 0)
+cli_bad(${sim} depth_exact "--depth expects estimated or true" --scheme c-ibvs --depth exact ${task113})
+cli_bad(${sim} depth_for_pbvs "--depth applies to c-ibvs only" --scheme c-pbvs --depth true ${task113})
+cli_bad(${sim} calib_three "--calib expects 5 numbers" --scheme c-ibvs --calib 1 2 3 ${task113})
+cli_bad(${sim} seed_negative "--seed expects a non-negative integer" --scheme c-ibvs --seed -1 ${task113})
+cli_bad(${sim} profile_unknown "--profile expects default or paper" --scheme mppi-ibvs ${task113} --profile nope)
+cli_bad(${sim} profile_without_value "--profile expects default or paper" --scheme mppi-ibvs ${task113} --profile)
+cli_bad(${sim} summary_without_file "--summary-json expects a file name or -" --scheme c-ibvs ${task113} --summary-json)
 
 add_test(NAME cli.trajectory_csv COMMAND sh -c
   "\"$0\" --scheme c-pbvs --duration 1 --init 0.44 -0.23 -1.35 10.95 -20.48 -50.15 --trajectory \"$1\" >/dev/null && test $(wc -l < \"$1\") -eq 51 && head -1 \"$1\" | grep -q '^t,q0'"
@@ -36,11 +55,22 @@ set_tests_properties(cli.mppi_unsupported_size PROPERTIES PASS_REGULAR_EXPRESSIO
 add_test(NAME cli.mppi_sigma_reading_takes_effect COMMAND sh -c
   "e() { \"$0\" \"$@\" | grep -o 'final_translation_error_m[^,]*'; }; a=$(e \"$@\"); b=$(e \"$@\" --sigma-reading variance); c=$(e \"$@\"); test -n \"$a\" && test \"$a\" = \"$c\" && test \"$a\" != \"$b\""
   ${sim} --scheme mppi-3dvs --samples 32 --horizon 20 --duration 0.4 ${task113})
-foreach(bad "--threads;5" "--visibility;eq19" "--sigma;1;2;3" "--sigma;0;1;1;1;1;1" "--sigma-reading;half" "--vmax;0"
-            "--weighting;best")
-  string(MAKE_C_IDENTIFIER "${bad}" id)
-  add_test(NAME cli.mppi_bad_${id} COMMAND sh -c "\"$0\" \"$@\" 2>&1; test $? -eq 2" ${sim} --scheme mppi-ibvs ${task113} ${bad})
-endforeach()
+cli_bad(${sim} mppi_threads_5 "--threads expects 1, 2, 3 or 4" --scheme mppi-ibvs ${task113} --threads 5)
+cli_bad(${sim} mppi_visibility_eq19 "--visibility expects none, eq17 or eq18" --scheme mppi-ibvs ${task113} --visibility eq19)
+cli_bad(${sim} mppi_sigma_three "--sigma expects 6 numbers in (0, 100]" --scheme mppi-ibvs ${task113} --sigma 1 2 3)
+cli_bad(${sim} mppi_sigma_zero "--sigma expects 6 numbers in (0, 100]" --scheme mppi-ibvs ${task113} --sigma 0 1 1 1 1 1)
+cli_bad(${sim} mppi_sigma_reading "--sigma-reading expects std-cost, std or variance" --scheme mppi-ibvs ${task113}
+        --sigma-reading half)
+cli_bad(${sim} mppi_vmax_0 "--vmax expects a number > 0" --scheme mppi-ibvs ${task113} --vmax 0)
+cli_bad(${sim} mppi_weighting "--weighting expects whole or cost-to-go" --scheme mppi-ibvs ${task113} --weighting best)
+cli_bad(${sim} mppi_lambda_range "--lambda-range expects 0 < LO <= HI" --scheme mppi-ibvs ${task113} --lambda-range 2 1)
+cli_bad(${sim} mppi_occlude_5 "--occlude expects POINT (1..4) START DURATION [s]" --scheme mppi-ibvs ${task113}
+        --occlude 5 1 1)
+# A later flag overrides an earlier one, and a profile is applied before
+# every flag wherever it stands: the same run, the same summary.
+add_test(NAME cli.mppi_flags_in_command_line_order_and_profile_first COMMAND sh -c
+  "s() { \"$0\" --scheme mppi-ibvs --samples 32 --horizon 20 --duration 0.3 $1 --init 0.44 -0.23 -1.35 10.95 -20.48 -50.15 | sed 's/,\"max_compute_ms\":[^,]*//'; }; a=$(s '--profile default --no-antithetic'); b=$(s '--antithetic --no-antithetic --profile default'); c=$(s '--profile default'); test -n \"$a\" && test \"$a\" = \"$b\" && test \"$a\" != \"$c\""
+  ${sim})
 
 # mppi_vs_campaign: a smoke campaign end to end, sharded and merged with GNU
 # parallel; --help; bad arguments exit 2.
@@ -49,8 +79,18 @@ add_test(NAME cli.campaign_smoke_two_shards_merge_to_the_single_run
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/smoke_campaign.sh ${campaign} ${CMAKE_CURRENT_BINARY_DIR}/smoke_campaign)
 add_test(NAME cli.campaign_help COMMAND ${campaign} --help)
 set_tests_properties(cli.campaign_help PROPERTIES PASS_REGULAR_EXPRESSION "--shard i/N.*Early stop.*Slurm")
-foreach(bad "--shard;3/2" "--shard;0/2" "--tests;99" "--poses;0" "--jobs;0" "--report;x.md" "--merge;--report;x.md"
-            "--extra;--scheme nope" "--frobnicate")
-  string(MAKE_C_IDENTIFIER "${bad}" id)
-  add_test(NAME cli.campaign_bad_${id} COMMAND sh -c "\"$0\" \"$@\" 2>&1; test $? -eq 2" ${campaign} ${bad})
-endforeach()
+cli_bad(${campaign} campaign_shard_3_of_2 "--shard expects i/N with 1 <= i <= N" --shard 3/2)
+cli_bad(${campaign} campaign_shard_0_of_2 "--shard expects i/N with 1 <= i <= N" --shard 0/2)
+cli_bad(${campaign} campaign_tests_99 "--tests: not a set of ids in 1..28" --tests 99)
+cli_bad(${campaign} campaign_poses_0 "--poses: not a set of ids in 1..120" --poses 0)
+cli_bad(${campaign} campaign_jobs_0 "--jobs expects 1..1024" --jobs 0)
+cli_bad(${campaign} campaign_report_without_out "--report needs --out (the report is made from that file)" --report x.md)
+cli_bad(${campaign} campaign_merge_without_files "--merge needs --report FILE and at least one JSON-line file" --merge
+        --report x.md)
+cli_bad(${campaign} campaign_extra_bad_scheme "tests.csv:7: --scheme expects c-ibvs" --extra "--scheme nope")
+cli_bad(${campaign} campaign_extra_quote "--extra flags may not hold" --extra "a\"b")
+cli_bad(${campaign} campaign_extra_without_value "--extra expects a value" --extra)
+cli_bad(${campaign} campaign_out_without_value "--out expects a value" --out)
+cli_bad(${campaign} campaign_hold_negative "--hold expects seconds in [0, 1e4]" --hold -1)
+cli_bad(${campaign} campaign_unknown_flag "unknown argument '--frobnicate'" --frobnicate)
+cli_bad(${campaign} campaign_stray_word "unknown argument 'stray'" stray)

@@ -71,6 +71,51 @@ TEST(CampaignRecords, JsonLineRoundTrips) {
   EXPECT_FALSE(parse_json_line("{\"test\":1}", back));
 }
 
+// A line as the campaign files committed under results/ hold it (written
+// before the JSON library, "wall_s" with three decimals).
+const char* kCommittedLine =
+    R"({"test":10,"pose":2,"scheme":"mppi-ibvs","success":true,"failure":"none","r_lm":false,"p_out":false,)"
+    R"("r_jl":false,"joint_limit_stop_steps":0,"convergence_time_s":10.64,"final_translation_error_m":4.22999978e-05,)"
+    R"("final_rotation_error_deg":0.00281576825,"steps":1048,"stopped_early":true,"commands_finite":true,)"
+    R"("max_abs_v":0.288491011,"max_abs_w":0.534783602,"faulted_steps":0,"extra":"--profile default","wall_s":2.630})";
+
+TEST(CampaignRecords, ACommittedLineReadsAndIsWrittenBackWithTheSameValues) {
+  EpisodeRecord r;
+  ASSERT_TRUE(parse_json_line(kCommittedLine, r));
+  EXPECT_EQ(r.key, (EpisodeKey{10, 2}));
+  EXPECT_EQ(r.extra, "--profile default");
+  EXPECT_EQ(*r.convergence_time_s, 10.64);
+  EXPECT_EQ(r.final_translation_error_m, 4.22999978e-05);
+  // Written back: every field with the same text, but for the millisecond
+  // clock's trailing zero.
+  std::string expected = kCommittedLine;
+  expected.replace(expected.find("2.630"), 5, "2.63");
+  EXPECT_EQ(to_json_line(r), expected);
+}
+
+TEST(CampaignRecords, AnyValidJsonSpellingReadsButWrongTypesAndRangesDoNot) {
+  std::string spaced = kCommittedLine;
+  for (std::size_t at = 0; (at = spaced.find("\":", at)) != std::string::npos; at += 3) spaced.insert(at + 2, " ");
+  EpisodeRecord r;
+  ASSERT_TRUE(parse_json_line(spaced, r));
+  EXPECT_EQ(r.steps, 1048);
+  const auto with = [](const char* from, const char* to) {
+    std::string s = kCommittedLine;
+    s.replace(s.find(from), std::string(from).size(), to);
+    return s;
+  };
+  EXPECT_FALSE(parse_json_line(with("\"steps\":1048", "\"steps\":\"1048\""), r));
+  EXPECT_FALSE(parse_json_line(with("\"steps\":1048", "\"steps\":10.5"), r));
+  EXPECT_FALSE(parse_json_line(with("\"pose\":2", "\"pose\":4294967298"), r));  // 2^32 + 2: not an int
+  EXPECT_FALSE(parse_json_line(with("\"success\":true", "\"success\":1"), r));
+  EXPECT_FALSE(parse_json_line(with("\"failure\":\"none\"", "\"failure\":x\"none\""), r));
+  EXPECT_FALSE(parse_json_line(with("\"failure\":\"none\"", "\"failure\":\"lost\""), r));
+  EXPECT_FALSE(parse_json_line(with("\"extra\":\"--profile default\"", "\"extra\":\"\""), r));
+  EXPECT_FALSE(parse_json_line(std::string(kCommittedLine) + ",", r));
+  EXPECT_TRUE(parse_json_line(with("\"convergence_time_s\":10.64", "\"convergence_time_s\":null"), r));
+  EXPECT_FALSE(r.convergence_time_s);
+}
+
 EpisodeRecord record(int pose, const char* failure, double conv) {
   EpisodeRecord r;
   r.key = {1, pose};
