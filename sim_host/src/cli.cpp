@@ -89,6 +89,17 @@ void add_task_flags(CLI::App& app, CliOptions& o) {
     return set_if(ok, "--duration expects seconds in (0, 1e5]");
   });
   add_switch(app, "--noise", [&o] { o.spec.noise = SensorNoise{1.0, 0.005}; });
+  add_valued_flag(app, "--depth-offset", 1, [&o](const V& v) {
+    double x = 0.0;
+    const bool ok = number(v, x) && x > -1.0 && x <= 10.0;
+    if (ok) o.spec.depth_scale = 1.0 + x;
+    return set_if(ok, "--depth-offset expects a relative offset in (-1, 10], e.g. -0.5 or 2");
+  });
+  add_valued_flag(app, "--out-of-image", 1, [&o](const V& v) {
+    const bool ok = v.size() == 1 && (v[0] == "stop" || v[0] == "continue");
+    if (ok) o.spec.stop_on_point_out = v[0] == "stop";
+    return set_if(ok, "--out-of-image expects stop or continue");
+  });
   add_valued_flag(app, "--calib", 5, [&o](const V& v) -> std::string {
     double e[5];
     if (!numbers(v, 5, e)) return "--calib expects 5 numbers";
@@ -223,6 +234,18 @@ void add_constraint_and_output_flags(CLI::App& app, CliOptions& o) {
   add_valued_flag(app, "--zmax", 1, [&o](const V& v) {
     return set_if(positive(v, o.spec.mppi.z_max), "--zmax expects a depth > 0 [m]");
   });
+  add_valued_flag(app, "--w1", 1, [&o](const V& v) {
+    double x = 0.0;
+    const bool ok = positive(v, x) && x <= 1e6;
+    if (ok) o.spec.mppi.pbvs_w1 = x;
+    return set_if(ok, "--w1 expects a weight in (0, 1e6]");
+  });
+  add_valued_flag(app, "--w2", 1, [&o](const V& v) {
+    double x = 0.0;
+    const bool ok = positive(v, x) && x <= 1e6;
+    if (ok) o.spec.mppi.pbvs_w2 = x;
+    return set_if(ok, "--w2 expects a weight in (0, 1e6]");
+  });
   add_valued_flag(app, "--visibility", 1, [&o](const V& v) {
     return choose<mppi::PbvsVisibility>(v,
                                         {{"none", mppi::PbvsVisibility::kNone},
@@ -286,6 +309,8 @@ CliParse parse_cli(int argc, char** argv, CliOptions& opt, std::string& err) {
   if (!opt.have_init) return err = "--init is required", CliParse::kError;
   if (opt.spec.measured_depth && opt.spec.scheme != Scheme::kClassicalIbvs)
     return err = "--depth applies to c-ibvs only", CliParse::kError;
+  if (opt.spec.depth_scale != 1.0 && (!is_image_based(opt.spec.scheme) || opt.spec.measured_depth))
+    return err = "--depth-offset applies to the estimated depths of c-ibvs and mppi-ibvs", CliParse::kError;
   return CliParse::kOk;
 }
 

@@ -26,6 +26,9 @@ Task:
                       C-IBVS, cases 0 and 3: the depths of L_hat, propagated
                       from the start's with the executed twist (default), or
                       the true ones each period (ViSP's CURRENT law)
+  --depth-offset F    C-IBVS and MPPI-IBVS: the depths known at start are off
+                      by the relative offset F, in (-1, 10] (-0.5: half the
+                      true depths, 2: three times; default 0)
   --lambda L          > 0: gain of a classical law [1/s] (default 0.5), or the
                       MPPI temperature (default 100 IBVS, 1e-2 3DVS, 1e-3
                       PBVS): of the weights under --profile paper, of the
@@ -36,6 +39,11 @@ Task:
                       length, pixel sizes rho_u, rho_v, principal point u0, v0
                       (e.g. 0.3 -0.2 0.2 -0.15 0.15 for the paper's Test 17)
   --seed N            seed of the sensor noise and the MPPI streams (default 1)
+  --out-of-image stop|continue
+                      a point leaving the image stops the robot (default:
+                      the paper's P_out), or the features are tracked beyond
+                      the border and the summary's points_out counts the
+                      points that left (the paper's Table III)
   --joint-limits legacy|visp37
                       Afma6 joint limits: before ViSP 3.7 (default) or 3.7's
 
@@ -75,6 +83,8 @@ MPPI (defaults: --profile default):
   --zmax Z            MPPI-IBVS 3D constraint: penalize depths beyond Z [m]
   --visibility none|eq17|eq18
                       MPPI-PBVS visibility treatment (default none)
+  --w1 W --w2 W       MPPI-PBVS eq. 18: the weights of the pose error and of
+                      the 3D points' error (Table I: 35 and 150)
   --weighting whole|cost-to-go
                       weights from whole-trajectory costs (default) or from the
                       cost-to-go of each step

@@ -11,7 +11,11 @@ std::unique_ptr<HostController> make(const TaskSpec& spec, const VisualTarget<fl
                                      const CameraIntrinsics<float>& cam_hat, std::string* error) {
   mppi::PbvsModel<kVisibility> m;
   set_joint_term(spec, m.joints);
-  if constexpr (kVisibility == mppi::PbvsVisibility::kEq18) m.image.enabled = spec.mppi.image_term;
+  if constexpr (kVisibility == mppi::PbvsVisibility::kEq18) {
+    m.image.enabled = spec.mppi.image_term;
+    m.q_weight = static_cast<float>(spec.mppi.pbvs_w1);
+    m.w2 = static_cast<float>(spec.mppi.pbvs_w2);
+  }
   m.ancillary.gain = static_cast<float>(spec.mppi.ancillary_gain);
   m.set_target(target, cam_hat);
   return build_for_size(spec, m, cam_hat, error);

@@ -1,5 +1,6 @@
 #include "mppi_vs/sim/episode.hpp"
 
+#include <bitset>
 #include <cmath>
 #include <memory>
 
@@ -13,6 +14,20 @@ namespace mppi_vs::sim {
 double convergence_threshold(Scheme s) { return is_image_based(s) ? 0.6 : 0.003; }
 
 namespace {
+
+// Bit i set: point i is behind the camera or projects outside the image.
+unsigned points_outside(const CameraView& view, const CameraIntrinsics<double>& cam) {
+  unsigned mask = 0;
+  for (int i = 0; i < kNumPoints; ++i)
+    if (!(view.cP[i](2) > 0.0) || !cam.in_image(view.uv[i])) mask |= 1u << i;
+  return mask;
+}
+
+bool all_in_front(const CameraView& view) {
+  for (const Vec3<double>& cP : view.cP)
+    if (!(cP(2) > 0.0)) return false;
+  return true;
+}
 
 // The convergence metric on the true (noise-free) view.
 double feature_error(Scheme s, const CameraView& view, const VisualTarget<double>& target) {
@@ -140,12 +155,15 @@ std::optional<EpisodeResult> run_episode(const TaskSpec& spec, const ControllerF
   Settling settling;
   settling.hold = static_cast<int>(std::lround(spec.early_stop_hold_s / spec.dt));
   settling.deterministic_law = !is_mppi(spec.scheme) && !(spec.noise.pixel_px > 0.0 || spec.noise.point_m > 0.0);
+  unsigned points_out_mask = 0;
   for (int k = 0; k < n_steps; ++k) {
     const Pose<double> oMc = w.robot.camera_pose();
     const CameraView view = w.camera.view(oMc);
-    if (!view.all_visible) {  // the robot stops at once
+    if (!view.all_visible) {
       r.p_out = true;
-      break;
+      points_out_mask |= points_outside(view, w.camera.intrinsics());
+      r.points_out = static_cast<int>(std::bitset<kNumPoints>(points_out_mask).count());
+      if (spec.stop_on_point_out || !all_in_front(view)) break;  // the robot stops at once
     }
     r.final_feature_error = feature_error(spec.scheme, view, w.target);
     if (!r.converged && r.final_feature_error < threshold) {
@@ -153,7 +171,10 @@ std::optional<EpisodeResult> run_episode(const TaskSpec& spec, const ControllerF
       r.convergence_time_s = k * spec.dt;
     }
     FeatureFrame<float> frame = w.camera.measure(view, static_cast<std::uint32_t>(k));
-    frame.stamp_ns = static_cast<std::uint64_t>(k) * period_ns;  // captured now, on the loop's clock
+    if (!spec.stop_on_point_out) frame.visible_mask = FeatureFrame<float>::kAllVisible;  // tracked beyond the border
+    if (spec.depth_scale != 1.0 && is_image_based(spec.scheme))
+      for (Vec3<float>& cP : frame.cP) cP *= static_cast<float>(spec.depth_scale);  // same ray, depth off
+    frame.stamp_ns = static_cast<std::uint64_t>(k) * period_ns;                     // captured now, on the loop's clock
     if (const auto delivered = faults.pass(frame, k * spec.dt)) w.sensor.post(*delivered);
     w.clock.start_period(static_cast<std::uint64_t>(k) * period_ns);
     w.encoder.post(w.robot.joints());  // the encoders, read with the frame

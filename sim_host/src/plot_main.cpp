@@ -64,59 +64,107 @@ Series series(const std::string& label, int color, const std::vector<double>& x,
   return s;
 }
 
-bool image_plot(const Table& t, const std::string& out, bool pc2) {
-  SvgChart c("Image-point trajectories", "u [px]", "v [px]");
+// The image border and the desired points (crosses) of Pc1* or Pc2*.
+void add_image_frame(SvgChart& c, bool pc2) {
   c.add_rect(0, 0, 640, 480);
   c.set_range(-20, 660, -20, 500);
   c.flip_y();
   const Pose<double> oMcd = pc2 ? paper_desired_pose_2<double>() : paper_desired_pose_1<double>();
   const auto target = make_target(oMcd, paper_object_points<double>(), CameraIntrinsics<double>::paper());
   for (int i = 0; i < 4; ++i) {
+    const double u = target.uv[static_cast<size_t>(i)](0), v = target.uv[static_cast<size_t>(i)](1);
+    c.add(Series{i == 0 ? "desired" : "", "#000", {{u - 8, v}, {u + 8, v}, {u, v}, {u, v - 8}, {u, v + 8}}, false});
+  }
+}
+
+bool image_plot(const Table& t, const std::string& out, bool pc2) {
+  SvgChart c("Image-point trajectories", "u [px]", "v [px]");
+  for (int i = 0; i < 4; ++i) {
     const std::string n = std::to_string(i + 1);
     c.add(series("point " + n, i, t.col("u" + n), t.col("v" + n)));
-    const double u = target.uv[static_cast<size_t>(i)](0), v = target.uv[static_cast<size_t>(i)](1);
-    Series d{i == 0 ? "desired" : "", "#000", {{u - 8, v}, {u + 8, v}, {u, v}, {u, v - 8}, {u, v + 8}}, false};
-    c.add(d);
   }
+  add_image_frame(c, pc2);
   return write_file(out, c.svg(720, 560));
 }
 
-bool camera_plot(const Table& t, const std::string& out) {
-  // Axonometric view of the object frame, drawn with z_o up-side down so the
-  // camera (z_o < 0) is above the object: azimuth 40 deg, elevation 25 deg.
-  const double az = 40.0 * M_PI / 180.0, el = 25.0 * M_PI / 180.0;
-  auto px = [&](double x, double y) { return x * std::cos(az) - y * std::sin(az); };
-  auto py = [&](double x, double y, double z) {
-    return (x * std::sin(az) + y * std::cos(az)) * std::sin(el) - z * std::cos(el);
-  };
+// Axonometric view of the object frame, drawn with z_o up-side down so the
+// camera (z_o < 0) is above the object: azimuth 40 deg, elevation 25 deg.
+struct Axonometric {
+  double az = 40.0 * M_PI / 180.0, el = 25.0 * M_PI / 180.0;
+  std::pair<double, double> operator()(double x, double y, double z) const {
+    return {x * std::cos(az) - y * std::sin(az),
+            (x * std::sin(az) + y * std::cos(az)) * std::sin(el) - z * std::cos(el)};
+  }
+};
+
+// The camera's path from a trajectory's tx, ty, tz [m], with its start marked.
+Series camera_path(const Table& t, const std::string& label, int color) {
+  const Axonometric view;
   const auto X = t.col("tx"), Y = t.col("ty"), Z = t.col("tz");
-  SvgChart c("Camera trajectory in the object frame (axonometric)", "projected [m]", "projected [m]");
-  Series path{"camera", kColors[0], {}, false};
-  for (size_t i = 0; i < X.size(); ++i) path.points.emplace_back(px(X[i], Y[i]), py(X[i], Y[i], Z[i]));
-  c.add(path);
+  Series path{label, kColors[color % 6], {}, false};
+  for (size_t i = 0; i < X.size(); ++i) path.points.push_back(view(X[i], Y[i], Z[i]));
+  return path;
+}
+
+// The object frame's axes (0.5 m) and the object's square.
+void add_object_frame(SvgChart& c) {
+  const Axonometric view;
   const char* names[] = {"x_o (0.5 m)", "y_o (0.5 m)", "-z_o (0.5 m)"};
   const double axes[3][3] = {{0.5, 0, 0}, {0, 0.5, 0}, {0, 0, -0.5}};
   for (int a = 0; a < 3; ++a)
-    c.add(Series{names[a],
-                 kColors[a + 1],
-                 {{0, 0}, {px(axes[a][0], axes[a][1]), py(axes[a][0], axes[a][1], axes[a][2])}},
-                 true});
+    c.add(Series{names[a], kColors[a + 1], {{0, 0}, view(axes[a][0], axes[a][1], axes[a][2])}, true});
   Series square{"object", "#000", {}, false};
   for (const auto& p : {std::pair{-0.1, -0.1}, {0.1, -0.1}, {0.1, 0.1}, {-0.1, 0.1}, {-0.1, -0.1}})
-    square.points.emplace_back(px(p.first, p.second), py(p.first, p.second, 0.0));
+    square.points.push_back(view(p.first, p.second, 0.0));
   c.add(square);
-  if (!X.empty()) {
-    c.add(Series{"start",
-                 "#d62728",
-                 {{path.points.front().first, path.points.front().second},
-                  {path.points.front().first + 0.01, path.points.front().second}},
-                 false});
+}
+
+bool camera_plot(const Table& t, const std::string& out) {
+  SvgChart c("Camera trajectory in the object frame (axonometric)", "projected [m]", "projected [m]");
+  const Series path = camera_path(t, "camera", 0);
+  c.add(path);
+  add_object_frame(c);
+  if (!path.points.empty()) {
+    const auto [x, y] = path.points.front();
+    c.add(Series{"start", "#d62728", {{x, y}, {x + 0.01, y}}, false});
   }
   return write_file(out, c.svg(720, 560));
 }
 
+// Several runs of one task in one figure: the image trajectories (one colour
+// per run, the four points alike) and the camera paths.
+bool overlay_plots(const std::vector<std::pair<std::string, Table>>& runs, const std::string& prefix, bool pc2) {
+  SvgChart image("Image-point trajectories", "u [px]", "v [px]");
+  SvgChart camera("Camera trajectories in the object frame (axonometric)", "projected [m]", "projected [m]");
+  for (size_t r = 0; r < runs.size(); ++r) {
+    const int color = static_cast<int>(r);
+    for (int i = 0; i < 4; ++i) {
+      const std::string n = std::to_string(i + 1);
+      image.add(series(i == 0 ? runs[r].first : "", color, runs[r].second.col("u" + n), runs[r].second.col("v" + n)));
+    }
+    camera.add(camera_path(runs[r].second, runs[r].first, color));
+  }
+  add_image_frame(image, pc2);
+  add_object_frame(camera);
+  return write_file(prefix + "-image.svg", image.svg(720, 560)) &&
+         write_file(prefix + "-camera3d.svg", camera.svg(720, 560));
+}
+
+// The intervals [s] in which the robot stood on a joint limit.
+void shade_joint_limit_stops(SvgChart& c, const Table& t) {
+  const auto time = t.col("t"), stop = t.col("joint_limit_stop");
+  for (size_t i = 0; i < stop.size() && i < time.size(); ++i) {
+    if (!(stop[i] > 0.5)) continue;
+    size_t j = i;
+    while (j + 1 < stop.size() && stop[j + 1] > 0.5) ++j;
+    c.add_band(time[i], j + 1 < time.size() ? time[j + 1] : time[j]);
+    i = j;
+  }
+}
+
 bool velocity_plot(const Table& t, const std::string& out) {
-  SvgChart c("Camera velocity (command)", "t [s]", "v [m/s], w [rad/s]");
+  SvgChart c("Camera velocity (command; grey: stopped on a joint limit)", "t [s]", "v [m/s], w [rad/s]");
+  shade_joint_limit_stops(c, t);
   const char* names[] = {"vx", "vy", "vz", "wx", "wy", "wz"};
   for (int i = 0; i < 6; ++i) c.add(series(names[i], i, t.col("t"), t.col(names[i])));
   return write_file(out, c.svg());
@@ -129,13 +177,18 @@ bool error_plot(const Table& t, const std::string& out) {
   return write_file(out, c.svg());
 }
 
-int histograms(const std::string& prefix, const std::vector<std::string>& inputs) {
+// One histogram per scheme, or per test (by_test: "test05" and so on).
+int histograms(const std::string& prefix, const std::vector<std::string>& inputs, bool by_test) {
   std::vector<EpisodeRecord> records;
   std::string err;
   if (!read_records(inputs, records, err)) return std::fprintf(stderr, "mppi_vs_plot: %s\n", err.c_str()), 1;
   std::map<std::string, std::vector<double>> times;
   for (const EpisodeRecord& r : records)
-    if (r.success && r.convergence_time_s) times[r.scheme].push_back(*r.convergence_time_s);
+    if (r.success && r.convergence_time_s) {
+      char test[16];
+      std::snprintf(test, sizeof test, "test%02d", r.key.test);
+      times[by_test ? test + std::string(" ") + r.scheme : r.scheme].push_back(*r.convergence_time_s);
+    }
   int color = 0;
   for (const auto& [scheme, ts] : times) {
     const double bin = 2.0;
@@ -146,10 +199,33 @@ int histograms(const std::string& prefix, const std::vector<std::string>& inputs
     for (const auto& [b, n] : counts) c.add_bar(b * bin, (b + 1) * bin, n, kColors[color % 6]);
     ++color;
     std::string path = prefix;
-    path += "-" + scheme + ".svg";
+    path += "-" + scheme.substr(0, scheme.find(' ')) + ".svg";
     if (!write_file(path, c.svg())) return 1;
   }
   return 0;
+}
+
+// overlay's runs: LABEL=TRAJ.csv each.
+int overlay(const std::string& prefix, const std::vector<std::string>& runs, bool pc2) {
+  std::vector<std::pair<std::string, Table>> tables;
+  for (const std::string& r : runs) {
+    const auto eq = r.find('=');
+    Table t;
+    if (eq == std::string::npos || !read_csv(r.substr(eq + 1), t))
+      return std::fprintf(stderr, "mppi_vs_plot: overlay expects LABEL=TRAJ.csv, cannot read '%s'\n", r.c_str()), 1;
+    tables.emplace_back(r.substr(0, eq), std::move(t));
+  }
+  return overlay_plots(tables, prefix, pc2)
+             ? 0
+             : (std::fprintf(stderr, "mppi_vs_plot: cannot write %s-*.svg\n", prefix.c_str()), 1);
+}
+
+int task_plots(const std::string& traj, const std::string& prefix, bool pc2) {
+  Table t;
+  if (!read_csv(traj, t)) return std::fprintf(stderr, "mppi_vs_plot: cannot read trajectory %s\n", traj.c_str()), 1;
+  const bool ok = image_plot(t, prefix + "-image.svg", pc2) && camera_plot(t, prefix + "-camera3d.svg") &&
+                  velocity_plot(t, prefix + "-velocity.svg") && error_plot(t, prefix + "-error.svg");
+  return ok ? 0 : (std::fprintf(stderr, "mppi_vs_plot: cannot write %s-*.svg\n", prefix.c_str()), 1);
 }
 
 }  // namespace
@@ -159,19 +235,29 @@ int main(int argc, char** argv) {
   using namespace mppi_vs::sim;
   const char* usage =
       "Usage: mppi_vs_plot task TRAJ.csv OUT_PREFIX [pc2]\n"
-      "       mppi_vs_plot histogram OUT_PREFIX FILE.jsonl...\n"
+      "       mppi_vs_plot overlay OUT_PREFIX [--pc2] LABEL=TRAJ.csv...\n"
+      "       mppi_vs_plot histogram OUT_PREFIX [--by-test] FILE.jsonl...\n"
       "task: image-point trajectories (with the image border and the desired points), the camera's 3D\n"
-      "trajectory, the six velocity components and the feature error, from mppi_vs_sim --trajectory.\n"
-      "histogram: the convergence-time histogram of each scheme's successful campaign episodes.\n";
+      "trajectory, the six velocity components (joint-limit stops shaded) and the feature error, from\n"
+      "mppi_vs_sim --trajectory.\n"
+      "overlay: the image trajectories and camera paths of several runs of one task, one colour each.\n"
+      "histogram: the convergence-time histogram of each scheme's (or test's) successful campaign episodes.\n";
   CLI::App app;
   app.require_subcommand(1);
   std::string traj, prefix, desired;
   std::vector<std::string> files;
+  bool pc2 = false;
   CLI::App* task = app.add_subcommand("task");
   task->add_option("traj", traj)->required();
   task->add_option("prefix", prefix)->required();
   task->add_option("desired", desired)->check(CLI::IsMember({"pc2"}));
+  CLI::App* over = app.add_subcommand("overlay");
+  over->add_option("prefix", prefix)->required();
+  over->add_flag("--pc2", pc2);
+  over->add_option("runs", files)->required();
   CLI::App* histogram = app.add_subcommand("histogram");
+  bool by_test = false;
+  histogram->add_flag("--by-test", by_test);
   histogram->add_option("prefix", prefix)->required();
   histogram->add_option("files", files)->required();
   try {
@@ -180,10 +266,7 @@ int main(int argc, char** argv) {
     std::fputs(usage, e.get_exit_code() == 0 ? stdout : stderr);
     return e.get_exit_code() == 0 ? 0 : 2;
   }
-  if (histogram->parsed()) return histograms(prefix, files);
-  Table t;
-  if (!read_csv(traj, t)) return std::fprintf(stderr, "mppi_vs_plot: cannot read trajectory %s\n", traj.c_str()), 1;
-  const bool ok = image_plot(t, prefix + "-image.svg", desired == "pc2") && camera_plot(t, prefix + "-camera3d.svg") &&
-                  velocity_plot(t, prefix + "-velocity.svg") && error_plot(t, prefix + "-error.svg");
-  return ok ? 0 : (std::fprintf(stderr, "mppi_vs_plot: cannot write %s-*.svg\n", prefix.c_str()), 1);
+  if (histogram->parsed()) return histograms(prefix, files, by_test);
+  if (over->parsed()) return overlay(prefix, files, pc2);
+  return task_plots(traj, prefix, desired == "pc2");
 }

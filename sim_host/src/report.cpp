@@ -35,6 +35,7 @@ std::string summary_json(const TaskSpec& spec, const EpisodeResult& r) {
   j["convergence_time_s"] = r.convergence_time_s ? nlohmann::ordered_json(to_9_digits(*r.convergence_time_s)) : nullptr;
   j["r_lm"] = r.r_lm ? 1 : 0;  // 0/1 flags, as in the paper's table
   j["p_out"] = r.p_out ? 1 : 0;
+  j["points_out"] = r.points_out;  // how many points left the image
   j["r_jl"] = r.r_jl ? 1 : 0;
   j["joint_limit_stop_steps"] = r.joint_limit_stop_steps;
   j["success"] = r.success;

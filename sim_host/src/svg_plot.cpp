@@ -113,6 +113,10 @@ std::string SvgChart::svg(int width, int height) const {
        "</text>\n";
   s += "<text transform=\"translate(16," + f2(T + h / 2) + ") rotate(-90)\" text-anchor=\"middle\">" +
        escape(y_label_) + "</text>\n";
+  for (const auto& [b0, b1] : bands_)
+    s += "<rect x=\"" + f2(X(std::max(b0, x0))) + "\" y=\"" + f2(T) + "\" width=\"" +
+         f2(std::max(0.0, X(std::min(b1, x1)) - X(std::max(b0, x0)))) + "\" height=\"" + f2(h) +
+         "\" fill=\"#cccccc\" fill-opacity=\"0.6\"/>\n";
   for (const Bar& b : bars_)
     s += "<rect x=\"" + f2(X(b.x0)) + "\" y=\"" + f2(std::min(Y(b.h), Y(0))) + "\" width=\"" + f2(X(b.x1) - X(b.x0)) +
          "\" height=\"" + f2(std::abs(Y(0) - Y(b.h))) + "\" fill=\"" + b.color + "\" stroke=\"white\"/>\n";

@@ -26,6 +26,9 @@ class SvgChart {
   void add_bar(double x0, double x1, double h, const std::string& color) { bars_.push_back({x0, x1, h, color}); }
   /// A rectangle in data coordinates (drawn, not filled).
   void add_rect(double x0, double y0, double x1, double y1) { rects_.push_back({x0, y0, x1, y1}); }
+  /// A shaded band x0 <= x <= x1 over the whole height (the paper shades the
+  /// joint-limit stops so).
+  void add_band(double x0, double x1) { bands_.push_back({x0, x1}); }
   /// Fixes the ranges (default: the data's, with a margin).
   void set_range(double x0, double x1, double y0, double y1);
   void flip_y() { flip_y_ = true; }  ///< image coordinates: v grows downwards
@@ -48,6 +51,7 @@ class SvgChart {
   std::vector<Series> series_;
   std::vector<Bar> bars_;
   std::vector<Rect> rects_;
+  std::vector<std::pair<double, double>> bands_;
   bool fixed_ = false, flip_y_ = false, log_y_ = false;
   double rx0_ = 0, rx1_ = 1, ry0_ = 0, ry1_ = 1;
 };

@@ -94,3 +94,25 @@ cli_bad(${campaign} campaign_out_without_value "--out expects a value" --out)
 cli_bad(${campaign} campaign_hold_negative "--hold expects seconds in [0, 1e4]" --hold -1)
 cli_bad(${campaign} campaign_unknown_flag "unknown argument '--frobnicate'" --frobnicate)
 cli_bad(${campaign} campaign_stray_word "unknown argument 'stray'" stray)
+
+# --out-of-image: with stop (the paper's rule) a point that leaves the image
+# ends the episode; with continue it runs its whole duration (30 s: 1500
+# periods) and still counts the point. C-IBVS on task #113 with the depths at
+# start three times too large loses a point.
+add_test(NAME cli.out_of_image_stop_ends_the_episode_continue_counts_and_goes_on COMMAND sh -c
+  "s() { \"$0\" --scheme c-ibvs --depth-offset 2 --duration 30 --out-of-image $1 --init 0.44 -0.23 -1.35 10.95 -20.48 -50.15; }; a=$(s stop); b=$(s continue); n() { printf '%s' \"$1\" | grep -o \"\\\"$2\\\":[0-9]*\" | cut -d: -f2; }; test $(n \"$a\" points_out) -ge 1 && test $(n \"$a\" steps) -lt 1500 && test $(n \"$b\" points_out) -ge $(n \"$a\" points_out) && test $(n \"$b\" steps) -eq 1500"
+  ${sim})
+# --depth-offset 0 is the default run; another offset changes it.
+add_test(NAME cli.depth_offset_scales_the_depths_at_start COMMAND sh -c
+  "s() { \"$0\" --scheme mppi-ibvs --samples 32 --horizon 20 --duration 0.5 $1 --init 0.44 -0.23 -1.35 10.95 -20.48 -50.15 | sed 's/,\"max_compute_ms\":[^,]*//'; }; a=$(s ''); b=$(s '--depth-offset 0'); c=$(s '--depth-offset -0.5'); test -n \"$a\" && test \"$a\" = \"$b\" && test \"$a\" != \"$c\""
+  ${sim})
+cli_bad(${sim} depth_offset_for_pbvs "--depth-offset applies to the estimated depths of c-ibvs and mppi-ibvs" --scheme c-pbvs
+        --depth-offset 0.5 ${task113})
+cli_bad(${sim} depth_offset_minus_one "--depth-offset expects a relative offset in (-1, 10]" --scheme c-ibvs
+        --depth-offset -1 ${task113})
+cli_bad(${sim} w2_zero "--w2 expects a weight in (0, 1e6]" --scheme mppi-pbvs --w2 0 ${task113})
+cli_bad(${sim} out_of_image_later "--out-of-image expects stop or continue" --scheme c-ibvs --out-of-image later ${task113})
+# --w1 and --w2 reach MPPI-PBVS eq. 18: Table I's values are the default run.
+add_test(NAME cli.pbvs_eq18_weights_take_effect COMMAND sh -c
+  "s() { \"$0\" --scheme mppi-pbvs --visibility eq18 --samples 32 --horizon 20 --duration 0.5 $1 --init 0.44 -0.23 -1.35 10.95 -20.48 -50.15 | sed 's/,\"max_compute_ms\":[^,]*//'; }; a=$(s ''); b=$(s '--w1 35 --w2 150'); c=$(s '--w2 1'); d=$(s '--w1 1'); test -n \"$a\" && test \"$a\" = \"$b\" && test \"$a\" != \"$c\" && test \"$a\" != \"$d\""
+  ${sim})

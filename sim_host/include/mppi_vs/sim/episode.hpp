@@ -36,6 +36,7 @@ struct EpisodeResult {
   std::optional<double> convergence_time_s;  ///< first time it held
   bool r_lm = false;                         ///< failure: final pose outside the MSE thresholds (local minimum)
   bool p_out = false;                        ///< failure: a point left the image (the robot stopped)
+  int points_out = 0;                        ///< how many of the 4 points left the image at some time
   bool r_jl = false;                         ///< failure: not at the goal, after a joint-limit stop
   bool success = false;
   const char* failure = "none";    ///< "none", "p_out", "r_jl" or "r_lm": the flag that is set

@@ -40,6 +40,9 @@ struct MppiSpec {
   double w_max = std::numeric_limits<double>::infinity();  ///< |w_i| bound [rad/s]
   double z_max = std::numeric_limits<double>::infinity();  ///< IBVS 3D constraint on depths [m]
   mppi::PbvsVisibility visibility = mppi::PbvsVisibility::kNone;
+  /// MPPI-PBVS eq. 18's weights (Table I): w1 on the pose error, w2 on the
+  /// 3D points' error (the paper's Table III varies w2).
+  double pbvs_w1 = 35.0, pbvs_w2 = 150.0;
   mppi::Weighting weighting = mppi::Weighting::kWholeTrajectory;
   bool keep_nominal_sample = true;
   bool antithetic = true;
@@ -90,6 +93,14 @@ struct TaskSpec {
   SensorNoise noise;
   CalibrationError calibration;
   std::uint64_t seed = 1;
+  /// IBVS: the controller's depths at (re)start, from the frame, scaled by
+  /// this (the paper's figure of depth-estimate offsets: 0.5 to 3).
+  double depth_scale = 1.0;
+  /// A point that leaves the image stops the robot (the paper's P_out rule).
+  /// false: the episode goes on with the projected pixels beyond the border,
+  /// as ViSP's simulated features do, to count the points that leave
+  /// (Table III); a point behind the camera still stops it.
+  bool stop_on_point_out = true;
   RobotSimParams robot;
   Faults faults;  ///< of the feature path (none by default)
   /// Campaign early stop (see EarlyStop in run_episode): end the episode at a

@@ -1,0 +1,152 @@
+#!/usr/bin/env bash
+# The paper's figures and Table III, made by the simulator (results/figures/,
+# results/table-iii.md). Each MPPI figure is made with both profiles.
+#   bash sim_host/scripts/make-paper-figures.sh [PART...]
+# PART: table3 depth task45 retreat pc2 faults schemes histograms (default: all).
+# Run from the repository root after the host-release build; about 30 min on
+# two cores. Trajectories (CSV) go to $WORK (default /tmp/mppi_vs_figures).
+set -euo pipefail
+bin=${MPPI_VS_BIN:-build/host-release/sim_host}
+sim="$bin/mppi_vs_sim --threads 2"
+plot=$bin/mppi_vs_plot
+out=results/figures
+work=${WORK:-/tmp/mppi_vs_figures}
+mkdir -p "$out" "$work"
+t113="--init 0.44 -0.23 -1.35 10.95 -20.48 -50.15"
+t45="--init 0.115 -0.197 -1.311 1.67 -19.58 -109.34"
+t15="--init 0.74 0.29 -1.13 38.69 -11.09 -95.65"
+t12="--init -0.397 0.001 -0.811 2.59 26.59 60.83"
+t100="--init 0.024 0.038 -0.696 2.95 7.45 -133.56"
+parts=${*:-table3 depth task45 retreat pc2 faults schemes histograms}
+
+# run NAME FLAGS...: one task, its trajectory and summary under $work.
+run() {
+  local name=$1
+  shift
+  $sim "$@" --trajectory "$work/$name.csv" --summary-json "$work/$name.json"
+}
+field() { grep -o "\"$2\":[^,}]*" "$work/$1.json" | cut -d: -f2; }
+
+table3() {  # Table III: MPPI-PBVS eq. 18 on task #15, points that leave the image per w2
+  local f=results/table-iii.md
+  {
+    echo "# Table III: MPPI-PBVS (eq. 18) on task #15, the points that leave the image per w2"
+    echo
+    echo "Made by \`bash sim_host/scripts/make-paper-figures.sh table3\`: \`mppi_vs_sim --scheme mppi-pbvs"
+    echo "--visibility eq18 --w2 W $t15 --duration 30 --out-of-image continue\`, w1 = 35 (Table I)."
+    echo "With \`--out-of-image continue\` the features are tracked beyond the image border, as in the"
+    echo "paper's ViSP simulation, and p_out counts the points that left the image at some time (the"
+    echo "campaign's rule, \`stop\`, ends the episode at the first). Outcome: how the episode ended."
+    echo
+    echo "| w2 | paper p_out | ours, paper profile | outcome | ours, default profile | outcome |"
+    echo "|---|---|---|---|---|---|"
+  } > "$f"
+  local paper=([1]=3 [2]=2 [5]=1 [10]=1 [20]=None [50]=None [150]=-)
+  for w2 in 1 2 5 10 20 50 150; do
+    local row="| $w2 | ${paper[$w2]} |"
+    for profile in paper default; do
+      run "t15-pbvs-w2-$w2-$profile" --scheme mppi-pbvs --visibility eq18 --w2 "$w2" $t15 --duration 30 \
+        --out-of-image continue --profile "$profile" > /dev/null
+      local n s
+      n=$(field "t15-pbvs-w2-$w2-$profile" points_out)
+      s=$(field "t15-pbvs-w2-$w2-$profile" converged)
+      row+=" $n | $([ "$s" = true ] && echo converged || echo "did not converge") |"
+    done
+    echo "$row" >> "$f"
+  done
+}
+
+depth() {  # the depth-estimate offsets on task #113: Z_i(0) x 0.5 ... x 3
+  local law label runs
+  for law in c-ibvs mppi-ibvs-paper mppi-ibvs-default; do
+    runs=()
+    for off in -0.5 0 0.5 1 2; do
+      case $law in
+        c-ibvs) run "t113-depth-$off-$law" --scheme c-ibvs $t113 --duration 60 --depth-offset "$off" > /dev/null ;;
+        *) run "t113-depth-$off-$law" --scheme mppi-ibvs $t113 --duration 60 --depth-offset "$off" \
+             --profile "${law#mppi-ibvs-}" > /dev/null ;;
+      esac
+      label="offset $(awk -v o="$off" 'BEGIN { printf "%+d %%", 100 * o }')"
+      runs+=("$label=$work/t113-depth-$off-$law.csv")
+    done
+    $plot overlay "$out/task113-depth-offset-$law" "${runs[@]}"
+  done
+}
+
+task45() {  # task #45: constrained (w_max = 0.3 rad/s, v_max = 0.5 m/s) and unconstrained velocity
+  for profile in paper default; do
+    run "t45-mppi-ibvs-$profile" --scheme mppi-ibvs $t45 --duration 60 --profile "$profile" > /dev/null
+    run "t45-mppi-ibvs-$profile-constrained" --scheme mppi-ibvs $t45 --duration 60 --profile "$profile" \
+      --vmax 0.5 --wmax 0.3 > /dev/null
+    $plot task "$work/t45-mppi-ibvs-$profile.csv" "$out/task45-mppi-ibvs-$profile-unconstrained"
+    $plot task "$work/t45-mppi-ibvs-$profile-constrained.csv" "$out/task45-mppi-ibvs-$profile-constrained"
+  done
+  run t45-c-ibvs --scheme c-ibvs $t45 --duration 30 > /dev/null
+  $plot task "$work/t45-c-ibvs.csv" "$out/task45-c-ibvs"
+}
+
+retreat() {  # the 155 deg rotation about the optical axis, with Z_max = 1.1 m
+  local rot="--init 0 0 -0.75 0 0 155"
+  for profile in paper default; do
+    run "retreat-mppi-ibvs-$profile" --scheme mppi-ibvs $rot --zmax 1.1 --duration 60 --profile "$profile" > /dev/null
+    $plot task "$work/retreat-mppi-ibvs-$profile.csv" "$out/retreat155-mppi-ibvs-$profile-zmax"
+  done
+  run retreat-c-ibvs --scheme c-ibvs $rot --duration 20 > /dev/null
+  $plot task "$work/retreat-c-ibvs.csv" "$out/retreat155-c-ibvs"
+}
+
+pc2() {  # tasks #12 and #100 towards Pc2*
+  local task init profile
+  for task in 12 100; do
+    init=$([ $task = 12 ] && echo "$t12" || echo "$t100")
+    for profile in paper default; do
+      run "t$task-pc2-$profile" --scheme mppi-ibvs $init --desired pc2 --duration 60 --profile "$profile" > /dev/null
+      $plot task "$work/t$task-pc2-$profile.csv" "$out/task$task-pc2-mppi-ibvs-$profile" pc2
+    done
+    run "t$task-pc2-c-ibvs" --scheme c-ibvs $init --desired pc2 --duration 60 > /dev/null
+    $plot task "$work/t$task-pc2-c-ibvs.csv" "$out/task$task-pc2-c-ibvs" pc2
+  done
+}
+
+faults() {  # task #113 under Test 14's noise and Tests 15-17's camera errors
+  local name flags law profile
+  for name in noise calib15 calib16 calib17; do
+    case $name in
+      noise) flags="--noise" ;;
+      calib15) flags="--calib 0.3 0 0 0 0" ;;
+      calib16) flags="--calib -0.6 0 0 0 0" ;;
+      calib17) flags="--calib 0.3 -0.2 0.2 -0.15 0.15" ;;
+    esac
+    for profile in paper default; do
+      run "t113-$name-mppi-ibvs-$profile" --scheme mppi-ibvs $t113 $flags --duration 60 --profile "$profile" > /dev/null
+      $plot task "$work/t113-$name-mppi-ibvs-$profile.csv" "$out/task113-$name-mppi-ibvs-$profile"
+    done
+    run "t113-$name-c-ibvs" --scheme c-ibvs $t113 $flags --duration 60 > /dev/null
+    $plot task "$work/t113-$name-c-ibvs.csv" "$out/task113-$name-c-ibvs"
+  done
+}
+
+schemes() {  # task #113 with MPPI-3DVS and C-3DVS; task #15 with MPPI-PBVS (eq. 17) and C-PBVS
+  for profile in paper default; do
+    run "t113-mppi-3dvs-$profile" --scheme mppi-3dvs $t113 --duration 60 --profile "$profile" > /dev/null
+    $plot task "$work/t113-mppi-3dvs-$profile.csv" "$out/task113-mppi-3dvs-$profile"
+    run "t15-mppi-pbvs-eq17-$profile" --scheme mppi-pbvs --visibility eq17 $t15 --duration 60 \
+      --profile "$profile" > /dev/null
+    $plot task "$work/t15-mppi-pbvs-eq17-$profile.csv" "$out/task15-mppi-pbvs-eq17-$profile"
+  done
+  run t113-c-3dvs --scheme c-3dvs $t113 --duration 60 > /dev/null
+  $plot task "$work/t113-c-3dvs.csv" "$out/task113-c-3dvs"
+  run t15-c-pbvs --scheme c-pbvs $t15 --duration 60 > /dev/null
+  $plot task "$work/t15-c-pbvs.csv" "$out/task15-c-pbvs"
+}
+
+histograms() {  # convergence times from the committed campaign files
+  $plot histogram "$out/convergence" results/campaign/test*.jsonl
+  $plot histogram --by-test "$out/convergence-case" results/campaign/test0[1-4].jsonl
+  $plot histogram "$out/convergence-default" results/campaign-default/test*.jsonl
+}
+
+for part in $parts; do
+  echo "== $part" >&2
+  "$part"
+done
