@@ -4,7 +4,9 @@
 #   bash sim_host/scripts/make-paper-figures.sh [PART...]
 # PART: table3 depth task45 retreat pc2 faults schemes histograms (default: all).
 # Run from the repository root after the host-release build; about 30 min on
-# two cores. Trajectories (CSV) go to $WORK (default /tmp/mppi_vs_figures).
+# two cores. Trajectories (CSV) go to $WORK (default /tmp/mppi_vs_figures);
+# with REUSE=1 a run whose trajectory and summary are there is not run again
+# (to redraw the figures only).
 set -euo pipefail
 bin=${MPPI_VS_BIN:-build/host-release/sim_host}
 sim="$bin/mppi_vs_sim --threads 2"
@@ -23,6 +25,10 @@ parts=${*:-table3 depth task45 retreat pc2 faults schemes histograms}
 run() {
   local name=$1
   shift
+  if [ -n "${REUSE:-}" ] && [ -f "$work/$name.csv" ] && [ -f "$work/$name.json" ]; then
+    cat "$work/$name.json"
+    return
+  fi
   $sim "$@" --trajectory "$work/$name.csv" --summary-json "$work/$name.json"
 }
 field() { grep -o "\"$2\":[^,}]*" "$work/$1.json" | cut -d: -f2; }
@@ -36,7 +42,9 @@ table3() {  # Table III: MPPI-PBVS eq. 18 on task #15, points that leave the ima
     echo "--visibility eq18 --w2 W $t15 --duration 30 --out-of-image continue\`, w1 = 35 (Table I)."
     echo "With \`--out-of-image continue\` the features are tracked beyond the image border, as in the"
     echo "paper's ViSP simulation, and p_out counts the points that left the image at some time (the"
-    echo "campaign's rule, \`stop\`, ends the episode at the first). Outcome: how the episode ended."
+    echo "campaign's rule, \`stop\`, ends the episode at the first). Outcome: whether the pose error fell"
+    echo "below 3 mm (converged) within the 30 s. The paper does not name the task; its text discusses"
+    echo "task #15 around the table. Reading: results/figures/README.md."
     echo
     echo "| w2 | paper p_out | ours, paper profile | outcome | ours, default profile | outcome |"
     echo "|---|---|---|---|---|---|"

@@ -128,8 +128,17 @@ std::string SvgChart::svg(int width, int height) const {
   for (const Series& se : series_) {
     s += "<polyline fill=\"none\" stroke=\"" + se.color + "\" stroke-width=\"1.5\"" +
          (se.dashed ? " stroke-dasharray=\"5,3\"" : "") + " points=\"";
-    for (const auto& [x, y] : se.points)
-      if (std::isfinite(x) && std::isfinite(y) && (!log_y_ || y > 0)) s += f2(X(x)) + "," + f2(Y(y)) + " ";
+    // A point less than a pixel from the last one drawn adds nothing
+    // visible (a 90 s run has 4500): skipped, but for the series' last.
+    double last_x = -1e9, last_y = -1e9;
+    for (size_t i = 0; i < se.points.size(); ++i) {
+      const auto [x, y] = se.points[i];
+      if (!std::isfinite(x) || !std::isfinite(y) || (log_y_ && !(y > 0))) continue;
+      const double px = X(x), py = Y(y);
+      if (std::abs(px - last_x) < 1.0 && std::abs(py - last_y) < 1.0 && i + 1 < se.points.size()) continue;
+      s += f2(px) + "," + f2(py) + " ";
+      last_x = px, last_y = py;
+    }
     s += "\"/>\n";
     if (se.label.empty()) continue;
     const double ly = T + 10 + 18 * row++;
