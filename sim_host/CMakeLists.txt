@@ -2,13 +2,13 @@
 add_library(mppi_vs_sim STATIC src/robot_sim.cpp src/camera_sim.cpp src/task.cpp src/episode.cpp src/report.cpp
   src/controllers.cpp src/controllers_mppi.cpp src/controllers_mppi_ibvs.cpp src/controllers_mppi_3dvs.cpp
   src/controllers_mppi_pbvs.cpp src/scenario_recorder.cpp src/cli.cpp src/cli_help.cpp
-  src/campaign_files.cpp src/campaign_report.cpp src/campaign_table.cpp src/qemu_op_count.cpp src/text_numbers.cpp)
+  src/campaign_files.cpp src/campaign_report.cpp src/campaign_table.cpp src/qemu_op_count.cpp src/text_numbers.cpp src/flag_parser.cpp)
 find_package(Threads REQUIRED)
 # Host side only: the command lines (CLI11) and the JSON lines (nlohmann-json).
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 target_include_directories(mppi_vs_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(mppi_vs_sim PUBLIC mppi_vs_platform mppi_vs_scenario Threads::Threads CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json
+target_link_libraries(mppi_vs_sim PUBLIC mppi_vs_platform mppi_vs_scenario Threads::Threads PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json
                       mppi_vs_warnings)
 
 add_executable(mppi_vs_sim_exe src/main.cpp)
@@ -29,7 +29,7 @@ target_link_libraries(mppi_vs_gen_poses PRIVATE mppi_vs_sim mppi_vs_warnings)
 
 # The figures (SVG, no plotting dependency).
 add_executable(mppi_vs_plot src/plot_main.cpp src/svg_plot.cpp)
-target_link_libraries(mppi_vs_plot PRIVATE mppi_vs_sim mppi_vs_warnings)
+target_link_libraries(mppi_vs_plot PRIVATE mppi_vs_sim CLI11::CLI11 mppi_vs_warnings)  # subcommands: CLI11 itself
 
 # The Cortex-M7 cycle budget from a QEMU exec log (scripts/m7-cycle-budget.sh).
 add_executable(mppi_vs_m7_cycles src/m7_cycles_main.cpp)

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <thread>
 
-#include "cli11_flags.hpp"
+#include "mppi_vs/sim/flag_parser.hpp"
 #include "mppi_vs/sim/text_numbers.hpp"
 
 namespace mppi_vs::sim {
@@ -104,45 +104,45 @@ bool printable_flags(const std::string& s) {
                       [](char c) { return c == '"' || c == '\\' || c == '`' || static_cast<unsigned char>(c) < 0x20; });
 }
 
-void add_text_flag(CLI::App& app, const std::string& name, std::string& out) {
-  add_valued_flag(app, name, 1, [&out, name](const V& v) {
+void add_text_flag(FlagParser& p, const std::string& name, std::string& out) {
+  p.add_valued(name, 1, [&out, name](const V& v) {
     if (v.size() != 1 || v[0].empty()) return name + " expects a value";
     return out = v[0], std::string();
   });
 }
 
-void add_campaign_flags(CLI::App& app, CampaignOptions& opt) {
-  add_text_flag(app, "--tests-file", opt.tests_path);
-  add_text_flag(app, "--poses-file", opt.poses_path);
-  add_text_flag(app, "--tests", opt.test_set);
-  add_text_flag(app, "--poses", opt.pose_set);
-  add_text_flag(app, "--out", opt.out_path);
-  add_text_flag(app, "--report", opt.report_path);
-  // Its value is mppi_vs_sim flags, "--samples 32 ...": one word that CLI11
-  // must take even though it starts with "--" (expected 1, not 0..1).
-  add_valued_flag(app, "--extra", 1, [&opt](const V& v) -> std::string {
+void add_campaign_flags(FlagParser& p, CampaignOptions& opt) {
+  add_text_flag(p, "--tests-file", opt.tests_path);
+  add_text_flag(p, "--poses-file", opt.poses_path);
+  add_text_flag(p, "--tests", opt.test_set);
+  add_text_flag(p, "--poses", opt.pose_set);
+  add_text_flag(p, "--out", opt.out_path);
+  add_text_flag(p, "--report", opt.report_path);
+  // Its value is mppi_vs_sim flags, "--samples 32 ...": one word, taken even
+  // though it starts with "--".
+  p.add_one_word("--extra", [&opt](const V& v) -> std::string {
     if (!printable_flags(v.at(0)))
       return "--extra flags may not hold '\"', '\\', '`' or control characters (they go into the JSON lines and the "
              "report as they are)";
     if (v[0].empty()) return "--extra expects a value";
     return opt.extra_args = trimmed(v[0]), std::string();
-  })->expected(1);
-  add_valued_flag(app, "--jobs", 1, [&opt](const V& v) {
+  });
+  p.add_valued("--jobs", 1, [&opt](const V& v) {
     long n = 0;
     if (v.size() != 1 || !parse_integer(v[0], 1, 1024, n)) return std::string("--jobs expects 1..1024");
     return opt.jobs = static_cast<int>(n), std::string();
   });
-  add_valued_flag(app, "--shard", 1,
-                  [&opt](const V& v) { return parse_shard(v, opt) ? "" : "--shard expects i/N with 1 <= i <= N"; });
-  add_valued_flag(app, "--hold", 1, [&opt](const V& v) {
+  p.add_valued("--shard", 1,
+               [&opt](const V& v) { return parse_shard(v, opt) ? "" : "--shard expects i/N with 1 <= i <= N"; });
+  p.add_valued("--hold", 1, [&opt](const V& v) {
     const bool ok = v.size() == 1 && parse_double(v[0], opt.hold_s) && opt.hold_s >= 0.0 && opt.hold_s <= 1e4;
     return ok ? "" : "--hold expects seconds in [0, 1e4]";
   });
-  add_switch(app, "--merge", [&opt] { opt.merge = true; });
-  add_switch(app, "--no-early-stop", [&opt] { opt.early_stop = false; });
-  add_switch(app, "--progress", [&opt] { opt.progress = true; });
-  add_switch(app, "--quiet", [&opt] { opt.progress = false; });
-  app.add_option("inputs", opt.inputs);  // --merge's files
+  p.add_switch("--merge", [&opt] { opt.merge = true; });
+  p.add_switch("--no-early-stop", [&opt] { opt.early_stop = false; });
+  p.add_switch("--progress", [&opt] { opt.progress = true; });
+  p.add_switch("--quiet", [&opt] { opt.progress = false; });
+  p.add_positionals(opt.inputs);  // --merge's files
 }
 
 }  // namespace
@@ -151,10 +151,9 @@ CliParse parse_campaign_cli(int argc, char** argv, CampaignOptions& opt, std::st
   opt.tests_path = std::string(MPPI_VS_CAMPAIGN_DATA) + "/tests.csv";
   opt.poses_path = std::string(MPPI_VS_CAMPAIGN_DATA) + "/poses.csv";
   opt.jobs = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  CLI::App app;
-  prepare_app(app);
-  add_campaign_flags(app, opt);
-  const CliParse parsed = parse_flags_with(app, V(argv + 1, argv + argc), err);
+  FlagParser p;
+  add_campaign_flags(p, opt);
+  const CliParse parsed = p.parse(V(argv + 1, argv + argc), err);
   if (parsed != CliParse::kOk) return parsed;
   if (!opt.merge && !opt.inputs.empty()) return err = "unknown argument '" + opt.inputs.front() + "'", CliParse::kError;
   if (opt.merge && (opt.inputs.empty() || opt.report_path.empty()))

@@ -4,8 +4,8 @@
 #include <limits>
 #include <optional>
 
-#include "cli11_flags.hpp"
 #include "mppi_vs/sim/controllers.hpp"
+#include "mppi_vs/sim/flag_parser.hpp"
 #include "mppi_vs/sim/text_numbers.hpp"
 
 namespace mppi_vs::sim {
@@ -49,58 +49,58 @@ std::string pose_flag(const V& v, Pose<double>& pose, const char* flag) {
   return "";
 }
 
-void add_task_flags(CLI::App& app, CliOptions& o) {
-  add_valued_flag(app, "--scheme", 1, [&o](const V& v) -> std::string {
+void add_task_flags(FlagParser& p, CliOptions& o) {
+  p.add_valued("--scheme", 1, [&o](const V& v) -> std::string {
     const auto s = v.size() == 1 ? parse_scheme(v[0]) : std::nullopt;
     if (!s) return "--scheme expects c-ibvs, c-3dvs, c-pbvs, mppi-ibvs, mppi-3dvs or mppi-pbvs";
     o.spec.scheme = *s;
     o.have_scheme = true;
     return "";
   });
-  add_valued_flag(app, "--init", 6, [&o](const V& v) {
+  p.add_valued("--init", 6, [&o](const V& v) {
     o.have_init = true;
     return pose_flag(v, o.spec.oMc_init, "--init");
   });
-  add_valued_flag(app, "--desired", 6, [&o](const V& v) {
+  p.add_valued("--desired", 6, [&o](const V& v) {
     if (v.size() == 1 && v[0] == "pc2") return o.spec.oMc_desired = paper_desired_pose_2<double>(), std::string();
     return pose_flag(v, o.spec.oMc_desired, "--desired");
   });
-  add_valued_flag(app, "--case", 1, [&o](const V& v) {
+  p.add_valued("--case", 1, [&o](const V& v) {
     long n = 0;
     const bool ok = integer(v, 0, 3, n);
     if (ok) o.spec.l_case = static_cast<InteractionCase>(n);
     return set_if(ok, "--case expects 0, 1, 2 or 3");
   });
-  add_valued_flag(app, "--depth", 1, [&o](const V& v) {
+  p.add_valued("--depth", 1, [&o](const V& v) {
     const bool ok = v.size() == 1 && (v[0] == "estimated" || v[0] == "true");
     if (ok) o.spec.measured_depth = v[0] == "true";
     return set_if(ok, "--depth expects estimated or true");
   });
-  add_valued_flag(app, "--lambda", 1, [&o](const V& v) {
+  p.add_valued("--lambda", 1, [&o](const V& v) {
     double x = 0.0;
     const bool ok = positive(v, x);
     if (ok) o.spec.lambda = x;
     return set_if(ok, "--lambda expects a number > 0");
   });
-  add_valued_flag(app, "--duration", 1, [&o](const V& v) {
+  p.add_valued("--duration", 1, [&o](const V& v) {
     double x = 0.0;
     const bool ok = positive(v, x) && x <= 1e5;
     if (ok) o.spec.duration_s = x;
     return set_if(ok, "--duration expects seconds in (0, 1e5]");
   });
-  add_switch(app, "--noise", [&o] { o.spec.noise = SensorNoise{1.0, 0.005}; });
-  add_valued_flag(app, "--depth-offset", 1, [&o](const V& v) {
+  p.add_switch("--noise", [&o] { o.spec.noise = SensorNoise{1.0, 0.005}; });
+  p.add_valued("--depth-offset", 1, [&o](const V& v) {
     double x = 0.0;
     const bool ok = number(v, x) && x > -1.0 && x <= 10.0;
     if (ok) o.spec.depth_scale = 1.0 + x;
     return set_if(ok, "--depth-offset expects a relative offset in (-1, 10], e.g. -0.5 or 2");
   });
-  add_valued_flag(app, "--out-of-image", 1, [&o](const V& v) {
+  p.add_valued("--out-of-image", 1, [&o](const V& v) {
     const bool ok = v.size() == 1 && (v[0] == "stop" || v[0] == "continue");
     if (ok) o.spec.stop_on_point_out = v[0] == "stop";
     return set_if(ok, "--out-of-image expects stop or continue");
   });
-  add_valued_flag(app, "--calib", 5, [&o](const V& v) -> std::string {
+  p.add_valued("--calib", 5, [&o](const V& v) -> std::string {
     double e[5];
     if (!numbers(v, 5, e)) return "--calib expects 5 numbers";
     for (double x : e)
@@ -108,91 +108,91 @@ void add_task_flags(CLI::App& app, CliOptions& o) {
     o.spec.calibration = CalibrationError{e[0], e[1], e[2], e[3], e[4]};
     return "";
   });
-  add_valued_flag(app, "--seed", 1, [&o](const V& v) {
+  p.add_valued("--seed", 1, [&o](const V& v) {
     long n = 0;
     const bool ok = integer(v, 0, std::numeric_limits<long>::max(), n);
     if (ok) o.spec.seed = o.spec.mppi.seed = static_cast<std::uint64_t>(n);
     return set_if(ok, "--seed expects a non-negative integer");
   });
-  add_valued_flag(app, "--joint-limits", 1, [&o](const V& v) {
+  p.add_valued("--joint-limits", 1, [&o](const V& v) {
     return choose<afma6::JointLimits<double>>(
         v, {{"legacy", afma6::JointLimits<double>::legacy()}, {"visp37", afma6::JointLimits<double>::visp37()}},
         o.spec.robot.limits, "--joint-limits expects legacy or visp37");
   });
 }
 
-void add_sampling_flags(CLI::App& app, CliOptions& o) {
-  add_valued_flag(app, "--samples", 1, [&o](const V& v) {
+void add_sampling_flags(FlagParser& p, CliOptions& o) {
+  p.add_valued("--samples", 1, [&o](const V& v) {
     long n = 0;
     const bool ok = integer(v, 1, 1L << 30, n);
     if (ok) o.spec.mppi.samples = static_cast<int>(n);
     return set_if(ok, "--samples expects a positive integer");
   });
-  add_valued_flag(app, "--horizon", 1, [&o](const V& v) {
+  p.add_valued("--horizon", 1, [&o](const V& v) {
     long n = 0;
     const bool ok = integer(v, 1, 1L << 30, n);
     if (ok) o.spec.mppi.horizon = static_cast<int>(n);
     return set_if(ok, "--horizon expects a positive integer");
   });
-  add_valued_flag(app, "--sigma", 6, [&o](const V& v) {
+  p.add_valued("--sigma", 6, [&o](const V& v) {
     Vec6<double> s;
     bool ok = numbers(v, 6, s.data());
     for (int i = 0; ok && i < 6; ++i) ok = s(i) > 0.0 && s(i) <= 100.0;
     if (ok) o.spec.mppi.sigma_u = s;
     return set_if(ok, "--sigma expects 6 numbers in (0, 100]");
   });
-  add_valued_flag(app, "--sigma-reading", 1, [&o](const V& v) {
+  p.add_valued("--sigma-reading", 1, [&o](const V& v) {
     return choose<mppi::SigmaReading>(v,
                                       {{"std-cost", mppi::SigmaReading::kStdDevAndCost},
                                        {"std", mppi::SigmaReading::kStdDev},
                                        {"variance", mppi::SigmaReading::kVariance}},
                                       o.spec.mppi.sigma_reading, "--sigma-reading expects std-cost, std or variance");
   });
-  add_valued_flag(app, "--weighting", 1, [&o](const V& v) {
+  p.add_valued("--weighting", 1, [&o](const V& v) {
     return choose<mppi::Weighting>(
         v, {{"whole", mppi::Weighting::kWholeTrajectory}, {"cost-to-go", mppi::Weighting::kCostToGo}},
         o.spec.mppi.weighting, "--weighting expects whole or cost-to-go");
   });
-  add_valued_flag(app, "--smoothing", 1, [&o](const V& v) {
+  p.add_valued("--smoothing", 1, [&o](const V& v) {
     return choose<mppi::Smoothing>(v, {{"none", mppi::Smoothing::kNone}, {"savgol", mppi::Smoothing::kSavitzkyGolay9}},
                                    o.spec.mppi.smoothing, "--smoothing expects none or savgol");
   });
-  add_valued_flag(app, "--threads", 1, [&o](const V& v) {
+  p.add_valued("--threads", 1, [&o](const V& v) {
     long n = 0;
     const bool ok = integer(v, 1, 4, n);
     if (ok) o.spec.mppi.threads = static_cast<int>(n);
     return set_if(ok, "--threads expects 1, 2, 3 or 4");
   });
   // Applied before every other flag (profile_of), so here it only takes its value.
-  add_valued_flag(app, "--profile", 1, [](const V&) { return std::string(); });
+  p.add_valued("--profile", 1, [](const V&) { return std::string(); });
 }
 
 // The options of the default profile beyond the paper; each switch on and off.
-void add_profile_option_flags(CLI::App& app, CliOptions& o) {
+void add_profile_option_flags(FlagParser& p, CliOptions& o) {
   const std::pair<const char*, bool MppiSpec::*> switches[] = {{"keep-nominal", &MppiSpec::keep_nominal_sample},
                                                                {"joint-limit-term", &MppiSpec::joint_limit_term},
                                                                {"antithetic", &MppiSpec::antithetic},
                                                                {"image-term", &MppiSpec::image_term}};
   for (const auto& [name, member] : switches) {
-    add_switch(app, std::string("--") + name, [&o, m = member] { o.spec.mppi.*m = true; });
-    add_switch(app, std::string("--no-") + name, [&o, m = member] { o.spec.mppi.*m = false; });
+    p.add_switch(std::string("--") + name, [&o, m = member] { o.spec.mppi.*m = true; });
+    p.add_switch(std::string("--no-") + name, [&o, m = member] { o.spec.mppi.*m = false; });
   }
-  add_valued_flag(app, "--ess-target", 1, [&o](const V& v) {
+  p.add_valued("--ess-target", 1, [&o](const V& v) {
     return set_if(share(v, o.spec.mppi.ess_fraction, true), "--ess-target expects a share in [0, 1] (0: off)");
   });
-  add_valued_flag(app, "--lambda-range", 2, [&o](const V& v) {
+  p.add_valued("--lambda-range", 2, [&o](const V& v) {
     double r[2];
     const bool ok = numbers(v, 2, r) && r[0] > 0.0 && r[1] >= r[0] && r[1] <= 1e30;
     if (ok) o.spec.mppi.lambda_min = r[0], o.spec.mppi.lambda_max = r[1];
     return set_if(ok, "--lambda-range expects 0 < LO <= HI");
   });
-  add_valued_flag(app, "--ancillary", 1, [&o](const V& v) {
+  p.add_valued("--ancillary", 1, [&o](const V& v) {
     return set_if(share(v, o.spec.mppi.ancillary_fraction, false), "--ancillary expects a share in [0, 1)");
   });
-  add_valued_flag(app, "--brake", 1, [&o](const V& v) {
+  p.add_valued("--brake", 1, [&o](const V& v) {
     return set_if(share(v, o.spec.mppi.brake_fraction, false), "--brake expects a share in [0, 1)");
   });
-  add_valued_flag(app, "--ancillary-gain", 1, [&o](const V& v) {
+  p.add_valued("--ancillary-gain", 1, [&o](const V& v) {
     double x = 0.0;
     const bool ok = positive(v, x) && x <= 100.0;
     if (ok) o.spec.mppi.ancillary_gain = x;
@@ -200,23 +200,23 @@ void add_profile_option_flags(CLI::App& app, CliOptions& o) {
   });
 }
 
-void add_fault_flags(CLI::App& app, CliOptions& o) {
-  add_valued_flag(app, "--drop-rate", 1, [&o](const V& v) {
+void add_fault_flags(FlagParser& p, CliOptions& o) {
+  p.add_valued("--drop-rate", 1, [&o](const V& v) {
     return set_if(share(v, o.spec.faults.drop_rate, false), "--drop-rate expects a probability in [0, 1)");
   });
-  add_valued_flag(app, "--latency", 1, [&o](const V& v) {
+  p.add_valued("--latency", 1, [&o](const V& v) {
     long n = 0;
     const bool ok = integer(v, 0, 50, n);
     if (ok) o.spec.faults.latency_frames = static_cast<int>(n);
     return set_if(ok, "--latency expects 0..50 periods");
   });
-  add_valued_flag(app, "--noise-burst", 3, [&o](const V& v) {
+  p.add_valued("--noise-burst", 3, [&o](const V& v) {
     double b[3];
     const bool ok = numbers(v, 3, b) && b[0] >= 0.0 && b[1] >= 0.0 && b[2] >= 0.0;
     if (ok) o.spec.faults.burst_start_s = b[0], o.spec.faults.burst_duration_s = b[1], o.spec.faults.burst_px = b[2];
     return set_if(ok, "--noise-burst expects START DURATION [s] PX, all >= 0");
   });
-  add_valued_flag(app, "--occlude", 3, [&o](const V& v) {
+  p.add_valued("--occlude", 3, [&o](const V& v) {
     double b[3];
     const bool ok =
         numbers(v, 3, b) && (b[0] == 1 || b[0] == 2 || b[0] == 3 || b[0] == 4) && b[1] >= 0.0 && b[2] >= 0.0;
@@ -226,39 +226,38 @@ void add_fault_flags(CLI::App& app, CliOptions& o) {
   });
 }
 
-void add_constraint_and_output_flags(CLI::App& app, CliOptions& o) {
-  add_valued_flag(app, "--vmax", 1,
-                  [&o](const V& v) { return set_if(positive(v, o.spec.mppi.v_max), "--vmax expects a number > 0"); });
-  add_valued_flag(app, "--wmax", 1,
-                  [&o](const V& v) { return set_if(positive(v, o.spec.mppi.w_max), "--wmax expects a number > 0"); });
-  add_valued_flag(app, "--zmax", 1, [&o](const V& v) {
-    return set_if(positive(v, o.spec.mppi.z_max), "--zmax expects a depth > 0 [m]");
-  });
-  add_valued_flag(app, "--w1", 1, [&o](const V& v) {
+void add_constraint_and_output_flags(FlagParser& p, CliOptions& o) {
+  p.add_valued("--vmax", 1,
+               [&o](const V& v) { return set_if(positive(v, o.spec.mppi.v_max), "--vmax expects a number > 0"); });
+  p.add_valued("--wmax", 1,
+               [&o](const V& v) { return set_if(positive(v, o.spec.mppi.w_max), "--wmax expects a number > 0"); });
+  p.add_valued("--zmax", 1,
+               [&o](const V& v) { return set_if(positive(v, o.spec.mppi.z_max), "--zmax expects a depth > 0 [m]"); });
+  p.add_valued("--w1", 1, [&o](const V& v) {
     double x = 0.0;
     const bool ok = positive(v, x) && x <= 1e6;
     if (ok) o.spec.mppi.pbvs_w1 = x;
     return set_if(ok, "--w1 expects a weight in (0, 1e6]");
   });
-  add_valued_flag(app, "--w2", 1, [&o](const V& v) {
+  p.add_valued("--w2", 1, [&o](const V& v) {
     double x = 0.0;
     const bool ok = positive(v, x) && x <= 1e6;
     if (ok) o.spec.mppi.pbvs_w2 = x;
     return set_if(ok, "--w2 expects a weight in (0, 1e6]");
   });
-  add_valued_flag(app, "--visibility", 1, [&o](const V& v) {
+  p.add_valued("--visibility", 1, [&o](const V& v) {
     return choose<mppi::PbvsVisibility>(v,
                                         {{"none", mppi::PbvsVisibility::kNone},
                                          {"eq17", mppi::PbvsVisibility::kEq17},
                                          {"eq18", mppi::PbvsVisibility::kEq18}},
                                         o.spec.mppi.visibility, "--visibility expects none, eq17 or eq18");
   });
-  add_valued_flag(app, "--trajectory", 1, [&o](const V& v) {
+  p.add_valued("--trajectory", 1, [&o](const V& v) {
     const bool ok = v.size() == 1 && !v[0].empty();
     if (ok) o.trajectory_path = v[0];
     return set_if(ok, "--trajectory expects a file name");
   });
-  add_valued_flag(app, "--summary-json", 1, [&o](const V& v) {
+  p.add_valued("--summary-json", 1, [&o](const V& v) {
     const bool ok = v.size() == 1 && !v[0].empty();
     if (ok) o.summary_path = v[0];
     return set_if(ok, "--summary-json expects a file name or -");
@@ -269,11 +268,10 @@ void add_constraint_and_output_flags(CLI::App& app, CliOptions& o) {
 // profile can be applied before every other flag overrides it.
 std::optional<std::string> profile_of(const V& args) {
   std::optional<std::string> name;
-  CLI::App app;
-  prepare_app(app);
-  add_valued_flag(app, "--profile", 1, [&name](const V& v) { return name = v.empty() ? "" : v[0], std::string(); });
+  FlagParser p;
+  p.add_valued("--profile", 1, [&name](const V& v) { return name = v.empty() ? "" : v[0], std::string(); });
   std::string ignored;  // only --profile is known here: the others are the second pass's
-  parse_flags_with(app, args, ignored);
+  p.parse(args, ignored);
   return name;
 }
 
@@ -283,14 +281,13 @@ CliParse parse_flags(const V& args, CliOptions& opt, std::string& err) {
     if (!p) return err = "--profile expects default or paper", CliParse::kError;
     apply_profile(*p, opt.spec.mppi);
   }
-  CLI::App app;
-  prepare_app(app);
-  add_task_flags(app, opt);
-  add_fault_flags(app, opt);
-  add_sampling_flags(app, opt);
-  add_profile_option_flags(app, opt);
-  add_constraint_and_output_flags(app, opt);
-  const CliParse parsed = parse_flags_with(app, args, err);
+  FlagParser p;
+  add_task_flags(p, opt);
+  add_fault_flags(p, opt);
+  add_sampling_flags(p, opt);
+  add_profile_option_flags(p, opt);
+  add_constraint_and_output_flags(p, opt);
+  const CliParse parsed = p.parse(args, err);
   if (parsed != CliParse::kOk) return parsed;
   if (is_mppi(opt.spec.scheme) && !is_compiled_size(opt.spec.mppi.samples, opt.spec.mppi.horizon)) {
     err = unsupported_size_message(opt.spec.mppi.samples, opt.spec.mppi.horizon);

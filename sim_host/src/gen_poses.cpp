@@ -16,9 +16,9 @@
 #include <limits>
 #include <string>
 
-#include "cli11_flags.hpp"
 #include "mppi_vs/firmware/rng.hpp"
 #include "mppi_vs/sim/camera_sim.hpp"
+#include "mppi_vs/sim/flag_parser.hpp"
 #include "mppi_vs/sim/robot_sim.hpp"
 #include "mppi_vs/sim/text_numbers.hpp"
 
@@ -64,22 +64,21 @@ void draw(Xorshift128Plus& rng, double* p) {
 int main(int argc, char** argv) {
   using mppi_vs::sim::FlagValues;
   unsigned long seed = 2026, count = 120;
-  CLI::App app;
-  mppi_vs::sim::prepare_app(app);
-  mppi_vs::sim::add_valued_flag(app, "--seed", 1, [&seed](const FlagValues& v) {
+  mppi_vs::sim::FlagParser flags;
+  flags.add_valued("--seed", 1, [&seed](const FlagValues& v) {
     long n = 0;
     if (v.size() != 1 || !mppi_vs::sim::parse_integer(v[0], 0, std::numeric_limits<long>::max(), n))
       return std::string("--seed expects a non-negative integer");
     return seed = static_cast<unsigned long>(n), std::string();
   });
-  mppi_vs::sim::add_valued_flag(app, "--count", 1, [&count](const FlagValues& v) {
+  flags.add_valued("--count", 1, [&count](const FlagValues& v) {
     long n = 0;
     if (v.size() != 1 || !mppi_vs::sim::parse_integer(v[0], 113, 100000, n))
       return std::string("--count in 113..100000");
     return count = static_cast<unsigned long>(n), std::string();
   });
   std::string err;
-  switch (mppi_vs::sim::parse_flags_with(app, FlagValues(argv + 1, argv + argc), err)) {
+  switch (flags.parse(FlagValues(argv + 1, argv + argc), err)) {
     case mppi_vs::sim::CliParse::kHelp:
       return std::puts("usage: mppi_vs_gen_poses [--seed N] [--count N (113..100000)] > poses.csv"), 0;
     case mppi_vs::sim::CliParse::kError: return std::fprintf(stderr, "mppi_vs_gen_poses: %s\n", err.c_str()), 2;

@@ -4,27 +4,27 @@
 // embedded and the paper configuration, and writes the table and the two
 // command hashes as a C++ include file.
 //
-//   mppi_vs_gen_scenario OUT.inc
-#include <CLI/CLI.hpp>
-#include <cstdio>
+//   mppi_vs_gen_scenario OUT.inc#include <cstdio>
 #include <fstream>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "mppi_vs/scenario/configs.hpp"
+#include "mppi_vs/sim/flag_parser.hpp"
 #include "mppi_vs/sim/scenario_recorder.hpp"
 
 int main(int argc, char** argv) {
-  std::string path;
-  CLI::App app;
-  app.add_option("out", path)->required();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+  std::vector<std::string> words;
+  std::string err;
+  mppi_vs::sim::FlagParser p;
+  p.add_positionals(words);
+  const auto parsed = p.parse(mppi_vs::sim::FlagValues(argv + 1, argv + argc), err);
+  if (parsed != mppi_vs::sim::CliParse::kOk || words.size() != 1) {
     std::fprintf(stderr, "usage: mppi_vs_gen_scenario OUT.inc\n");
-    return e.get_exit_code() == 0 ? 0 : 2;
+    return parsed == mppi_vs::sim::CliParse::kHelp ? 0 : 2;
   }
+  const std::string& path = words[0];
   std::ofstream out(path);
   if (!out) {
     std::fprintf(stderr, "mppi_vs_gen_scenario: cannot write %s\n", path.c_str());

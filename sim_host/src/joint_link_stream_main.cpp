@@ -10,7 +10,6 @@
 //     the requests and commands in order, every frame good, and the commands
 //     decoded from the line must hash to the joint-term image's value.
 //     Prints MATCH and exits 0 if so.
-#include <CLI/CLI.hpp>
 #include <cinttypes>
 #include <cstdio>
 #include <cstring>
@@ -22,6 +21,7 @@
 #include "mppi_vs/scenario/configs.hpp"
 #include "mppi_vs/scenario/joint_link_stream.hpp"
 #include "mppi_vs/scenario/task113.inc"
+#include "mppi_vs/sim/flag_parser.hpp"
 
 namespace {
 using namespace mppi_vs;
@@ -60,18 +60,19 @@ int check_output(const char* path) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string stream_path, check_path;
-  CLI::App app;
-  app.add_option("--check", check_path);
-  app.add_option("stream", stream_path);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() != 0) std::fprintf(stderr, "mppi_vs_joint_link_stream: %s\n", e.what());
-    stream_path.clear(), check_path.clear();
-  }
-  if (!stream_path.empty() && check_path.empty()) return write_stream(stream_path.c_str());
-  if (stream_path.empty() && !check_path.empty()) return check_output(check_path.c_str());
+  std::string check_path, err;
+  std::vector<std::string> words;
+  mppi_vs::sim::FlagParser p;
+  p.add_valued("--check", 1, [&check_path](const mppi_vs::sim::FlagValues& v) {
+    return v.size() == 1 && !v[0].empty() ? (check_path = v[0], std::string()) : "--check expects a file name";
+  });
+  p.add_positionals(words);
+  const auto parsed = p.parse(mppi_vs::sim::FlagValues(argv + 1, argv + argc), err);
+  if (!err.empty()) std::fprintf(stderr, "mppi_vs_joint_link_stream: %s\n", err.c_str());
+  if (parsed == mppi_vs::sim::CliParse::kOk && words.size() == 1 && check_path.empty())
+    return write_stream(words[0].c_str());
+  if (parsed == mppi_vs::sim::CliParse::kOk && words.empty() && !check_path.empty())
+    return check_output(check_path.c_str());
   std::fprintf(stderr, "usage: mppi_vs_joint_link_stream STREAM.bin | --check BOARD_OUTPUT.bin\n");
   return 2;
 }

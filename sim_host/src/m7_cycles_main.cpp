@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "cli11_flags.hpp"
 #include "mppi_vs/qemu_op_count.hpp"
+#include "mppi_vs/sim/flag_parser.hpp"
 
 namespace {
 
@@ -42,13 +42,12 @@ std::vector<Run> read_report(const char* path) {
 
 int main(int argc, char** argv) {
   std::string report_path;
-  CLI::App app;
-  mppi_vs::sim::prepare_app(app);
-  mppi_vs::sim::add_valued_flag(app, "--report", 1, [&report_path](const mppi_vs::sim::FlagValues& v) {
+  mppi_vs::sim::FlagParser p;
+  p.add_valued("--report", 1, [&report_path](const mppi_vs::sim::FlagValues& v) {
     return v.size() == 1 && !v[0].empty() ? (report_path = v[0], std::string()) : "--report expects a file name";
   });
   std::string err;
-  const auto parsed = mppi_vs::sim::parse_flags_with(app, mppi_vs::sim::FlagValues(argv + 1, argv + argc), err);
+  const auto parsed = p.parse(mppi_vs::sim::FlagValues(argv + 1, argv + argc), err);
   if (parsed != mppi_vs::sim::CliParse::kOk || report_path.empty()) {
     if (!err.empty()) std::fprintf(stderr, "mppi_vs_m7_cycles: %s\n", err.c_str());
     std::fprintf(stderr, "usage: mppi_vs_m7_cycles --report IMAGE_OUTPUT < QEMU_EXEC_LOG\n");
