@@ -170,6 +170,21 @@ bool velocity_plot(const Table& t, const std::string& out) {
   return write_file(out, c.svg());
 }
 
+// The camera pose oPc in the object frame over time: t [m] and theta-u,
+// converted to rad so that the six share one axis.
+bool pose_plot(const Table& t, const std::string& out) {
+  SvgChart c("Camera pose in the object frame (grey: stopped on a joint limit)", "t [s]", "t [m], theta-u [rad]");
+  shade_joint_limit_stops(c, t);
+  const char* names[] = {"tx", "ty", "tz", "tux", "tuy", "tuz"};
+  for (int i = 0; i < 6; ++i) {
+    std::vector<double> y = t.col(i < 3 ? names[i] : std::string(names[i]) + "_deg");
+    if (i >= 3)
+      for (double& a : y) a *= M_PI / 180.0;
+    c.add(series(i < 3 ? names[i] : std::string(names[i]) + " [rad]", i, t.col("t"), y));
+  }
+  return write_file(out, c.svg());
+}
+
 bool error_plot(const Table& t, const std::string& out) {
   SvgChart c("Feature error (the convergence metric)", "t [s]", "|e| [px or m]");
   c.log_y();
@@ -224,7 +239,8 @@ int task_plots(const std::string& traj, const std::string& prefix, bool pc2) {
   Table t;
   if (!read_csv(traj, t)) return std::fprintf(stderr, "mppi_vs_plot: cannot read trajectory %s\n", traj.c_str()), 1;
   const bool ok = image_plot(t, prefix + "-image.svg", pc2) && camera_plot(t, prefix + "-camera3d.svg") &&
-                  velocity_plot(t, prefix + "-velocity.svg") && error_plot(t, prefix + "-error.svg");
+                  velocity_plot(t, prefix + "-velocity.svg") && pose_plot(t, prefix + "-pose.svg") &&
+                  error_plot(t, prefix + "-error.svg");
   return ok ? 0 : (std::fprintf(stderr, "mppi_vs_plot: cannot write %s-*.svg\n", prefix.c_str()), 1);
 }
 
@@ -238,8 +254,8 @@ int main(int argc, char** argv) {
       "       mppi_vs_plot overlay OUT_PREFIX [--pc2] LABEL=TRAJ.csv...\n"
       "       mppi_vs_plot histogram OUT_PREFIX [--by-test] FILE.jsonl...\n"
       "task: image-point trajectories (with the image border and the desired points), the camera's 3D\n"
-      "trajectory, the six velocity components (joint-limit stops shaded) and the feature error, from\n"
-      "mppi_vs_sim --trajectory.\n"
+      "trajectory, the six velocity components and the camera pose (joint-limit stops shaded) and the\n"
+      "feature error, from mppi_vs_sim --trajectory.\n"
       "overlay: the image trajectories and camera paths of several runs of one task, one colour each.\n"
       "histogram: the convergence-time histogram of each scheme's (or test's) successful campaign episodes.\n";
   CLI::App app;
