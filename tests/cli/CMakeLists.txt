@@ -116,3 +116,10 @@ cli_bad(${sim} out_of_image_later "--out-of-image expects stop or continue" --sc
 add_test(NAME cli.pbvs_eq18_weights_take_effect COMMAND sh -c
   "s() { \"$0\" --scheme mppi-pbvs --visibility eq18 --samples 32 --horizon 20 --duration 0.5 $1 --init 0.44 -0.23 -1.35 10.95 -20.48 -50.15 | sed 's/,\"max_compute_ms\":[^,]*//'; }; a=$(s ''); b=$(s '--w1 35 --w2 150'); c=$(s '--w2 1'); d=$(s '--w1 1'); test -n \"$a\" && test \"$a\" = \"$b\" && test \"$a\" != \"$c\" && test \"$a\" != \"$d\""
   ${sim})
+
+# mppi_vs_plot: a task's five figures, and an overlay of two runs that names
+# each run once in the legend and draws each run's four points.
+set(plot $<TARGET_FILE:mppi_vs_plot>)
+add_test(NAME cli.plot_task_and_overlay COMMAND sh -c
+  "d=$2; mkdir -p $d && \"$0\" --scheme c-ibvs --duration 1 --init 0.44 -0.23 -1.35 10.95 -20.48 -50.15 --trajectory $d/a.csv >/dev/null && \"$0\" --scheme c-ibvs --duration 1 --depth-offset 1 --init 0.44 -0.23 -1.35 10.95 -20.48 -50.15 --trajectory $d/b.csv >/dev/null && \"$1\" task $d/a.csv $d/t && for f in image camera3d velocity pose error; do test -s $d/t-$f.svg || exit 1; done && \"$1\" overlay $d/o \"run A=$d/a.csv\" \"run B=$d/b.csv\" && test $(grep -c '>run A<' $d/o-image.svg) -eq 1 && test $(grep -c '>run B<' $d/o-camera3d.svg) -eq 1 && test $(grep -c '<polyline' $d/o-image.svg) -eq 12"
+  ${sim} ${plot} ${CMAKE_CURRENT_BINARY_DIR}/plot)
