@@ -131,8 +131,10 @@ Summary fields: converged, convergence_time_s (first time the error is below
 (0/1, the paper's exclusive outcome classes: p_out if a point left the image,
 the robot then stops; else success if the final pose meets the R_LM test
 MSE1 < 1e-5 m^2, MSE2 < 1e-4 rad^2; else r_jl if the robot stopped on a joint
-limit at some time; else r_lm), joint_limit_stop_steps (steps stopped on a
-limit, also when the controller got away), success,
+limit at some time; else r_lm), points_out (how many of the four points
+left the image: at the stop, or with --out-of-image continue over the run),
+joint_limit_stop_steps (steps stopped on a limit, also when the controller
+got away), success,
 final_translation_error_m, final_rotation_error_deg, steps, and over every
 command: commands_finite, max_abs_v, max_abs_w [m/s, rad/s], faulted_steps
 (periods whose status was not ok).
