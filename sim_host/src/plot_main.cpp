@@ -247,7 +247,9 @@ int task_plots(const std::string& traj, const std::string& prefix, bool pc2) {
 }  // namespace
 }  // namespace mppi_vs::sim
 
-int main(int argc, char** argv) {
+namespace {
+
+int plot_main(int argc, char** argv) {
   using namespace mppi_vs::sim;
   const char* usage =
       "Usage: mppi_vs_plot task TRAJ.csv OUT_PREFIX [pc2]\n"
@@ -285,4 +287,15 @@ int main(int argc, char** argv) {
   if (histogram->parsed()) return histograms(prefix, files, by_test);
   if (over->parsed()) return overlay(prefix, files, pc2);
   return task_plots(traj, prefix, desired == "pc2");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return plot_main(argc, argv);
+  } catch (...) {  // CLI11 throws when it is built wrong, or out of memory
+    std::fputs("mppi_vs_plot: internal error\n", stderr);
+    return 1;
+  }
 }
