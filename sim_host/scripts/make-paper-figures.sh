@@ -93,11 +93,12 @@ task45() {  # task #45: constrained (w_max = 0.3 rad/s, v_max = 0.5 m/s) and unc
   $plot task "$work/t45-c-ibvs.csv" "$out/task45-c-ibvs"
 }
 
-retreat() {  # the 155 deg rotation about the optical axis, with Z_max = 1.1 m
+retreat() {  # the 155 deg rotation about the optical axis, with Z_max = 1.1 m and Test 11's twist bounds
   local rot="--init 0 0 -0.75 0 0 155"
   for profile in paper default; do
-    run "retreat-mppi-ibvs-$profile" --scheme mppi-ibvs $rot --zmax 1.1 --duration 60 --profile "$profile" > /dev/null
-    $plot task "$work/retreat-mppi-ibvs-$profile.csv" "$out/retreat155-mppi-ibvs-$profile-zmax"
+    run "retreat-mppi-ibvs-$profile-bounded" --scheme mppi-ibvs $rot --zmax 1.1 --vmax 0.5 --wmax 0.3 --duration 60 \
+      --profile "$profile" > /dev/null
+    $plot task "$work/retreat-mppi-ibvs-$profile-bounded.csv" "$out/retreat155-mppi-ibvs-$profile-zmax"
   done
   run retreat-c-ibvs --scheme c-ibvs $rot --duration 20 > /dev/null
   $plot task "$work/retreat-c-ibvs.csv" "$out/retreat155-c-ibvs"
