@@ -100,8 +100,10 @@ std::string trimmed(const std::string& s) {
 
 // They go into the JSON lines and the report as they are.
 bool printable_flags(const std::string& s) {
-  return std::none_of(s.begin(), s.end(),
-                      [](char c) { return c == '"' || c == '\\' || c == '`' || static_cast<unsigned char>(c) < 0x20; });
+  return std::none_of(s.begin(), s.end(), [](char c) {
+    return c == '"' || c == '\\' || c == '`' || static_cast<unsigned char>(c) < 0x20 ||
+           static_cast<unsigned char>(c) > 0x7e;
+  });
 }
 
 void add_text_flag(FlagParser& p, const std::string& name, std::string& out) {
@@ -122,8 +124,8 @@ void add_campaign_flags(FlagParser& p, CampaignOptions& opt) {
   // though it starts with "--".
   p.add_one_word("--extra", [&opt](const V& v) -> std::string {
     if (!printable_flags(v.at(0)))
-      return "--extra flags may not hold '\"', '\\', '`' or control characters (they go into the JSON lines and the "
-             "report as they are)";
+      return "--extra flags may not hold '\"', '\\', '`', control or non-ASCII characters (they go into the JSON "
+             "lines and the report as they are)";
     if (v[0].empty()) return "--extra expects a value";
     return opt.extra_args = trimmed(v[0]), std::string();
   });

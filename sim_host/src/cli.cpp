@@ -289,6 +289,10 @@ CliParse parse_flags(const V& args, CliOptions& opt, std::string& err) {
   add_constraint_and_output_flags(p, opt);
   const CliParse parsed = p.parse(args, err);
   if (parsed != CliParse::kOk) return parsed;
+  if (opt.spec.measured_depth && opt.spec.scheme != Scheme::kClassicalIbvs)
+    return err = "--depth applies to c-ibvs only", CliParse::kError;
+  if (opt.spec.depth_scale != 1.0 && (!is_image_based(opt.spec.scheme) || opt.spec.measured_depth))
+    return err = "--depth-offset applies to the estimated depths of c-ibvs and mppi-ibvs", CliParse::kError;
   if (is_mppi(opt.spec.scheme) && !is_compiled_size(opt.spec.mppi.samples, opt.spec.mppi.horizon)) {
     err = unsupported_size_message(opt.spec.mppi.samples, opt.spec.mppi.horizon);
     return CliParse::kError;
@@ -304,10 +308,6 @@ CliParse parse_cli(int argc, char** argv, CliOptions& opt, std::string& err) {
   if (parsed != CliParse::kOk) return parsed;
   if (!opt.have_scheme) return err = "--scheme is required", CliParse::kError;
   if (!opt.have_init) return err = "--init is required", CliParse::kError;
-  if (opt.spec.measured_depth && opt.spec.scheme != Scheme::kClassicalIbvs)
-    return err = "--depth applies to c-ibvs only", CliParse::kError;
-  if (opt.spec.depth_scale != 1.0 && (!is_image_based(opt.spec.scheme) || opt.spec.measured_depth))
-    return err = "--depth-offset applies to the estimated depths of c-ibvs and mppi-ibvs", CliParse::kError;
   return CliParse::kOk;
 }
 

@@ -52,6 +52,10 @@ void FlagParser::add_positionals(std::vector<std::string>& out) { app_->add_opti
 
 CliParse FlagParser::parse(const FlagValues& args, std::string& err) {
   FlagValues reversed(args.rbegin(), args.rend());  // CLI11 takes them last first
+  // CLI11 takes "-<digit>..." for a value but "-.5" for a short flag '.':
+  // written "-0.5", it is the same number, and a value.
+  for (std::string& a : reversed)
+    if (a.size() > 2 && a[0] == '-' && a[1] == '.' && a[2] >= '0' && a[2] <= '9') a.insert(1, "0");
   try {
     app_->parse(reversed);
   } catch (const HelpAsked&) {

@@ -4,7 +4,8 @@
 // embedded and the paper configuration, and writes the table and the two
 // command hashes as a C++ include file.
 //
-//   mppi_vs_gen_scenario OUT.inc#include <cstdio>
+//   mppi_vs_gen_scenario OUT.inc
+#include <cstdio>
 #include <fstream>
 #include <memory>
 #include <string>

@@ -9,6 +9,7 @@
 //       from campaign records: OUT_PREFIX-SCHEME.svg, the convergence-time
 //       histogram of each scheme's successful episodes (2 s bins)
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -192,7 +193,7 @@ bool error_plot(const Table& t, const std::string& out) {
   return write_file(out, c.svg());
 }
 
-// One histogram per scheme, or per test (by_test: "test05" and so on).
+// One histogram per scheme, or per test and scheme (by_test: "test05-mppi-ibvs").
 int histograms(const std::string& prefix, const std::vector<std::string>& inputs, bool by_test) {
   std::vector<EpisodeRecord> records;
   std::string err;
@@ -214,7 +215,9 @@ int histograms(const std::string& prefix, const std::vector<std::string>& inputs
     for (const auto& [b, n] : counts) c.add_bar(b * bin, (b + 1) * bin, n, kColors[color % 6]);
     ++color;
     std::string path = prefix;
-    path += "-" + scheme.substr(0, scheme.find(' ')) + ".svg";
+    std::string name = scheme;  // "test05 mppi-ibvs" with --by-test
+    std::replace(name.begin(), name.end(), ' ', '-');
+    path += "-" + name + ".svg";
     if (!write_file(path, c.svg())) return 1;
   }
   return 0;

@@ -53,7 +53,7 @@ add_test(NAME cli.mppi_unsupported_size COMMAND sh -c "\"$0\" --scheme mppi-ibvs
 set_tests_properties(cli.mppi_unsupported_size PROPERTIES PASS_REGULAR_EXPRESSION "compiled \\(K x T\\):.*2000x175.*exit=2")
 # --sigma-reading must reach the controller: the two readings give different runs.
 add_test(NAME cli.mppi_sigma_reading_takes_effect COMMAND sh -c
-  "e() { \"$0\" \"$@\" | grep -o 'final_translation_error_m[^,]*'; }; a=$(e \"$@\"); b=$(e \"$@\" --sigma-reading variance); c=$(e \"$@\"); test -n \"$a\" && test \"$a\" = \"$c\" && test \"$a\" != \"$b\""
+  "e() { \"$0\" \"$@\" | grep -o 'final_translation_error_m[^,]*'; }; a=$(e \"$@\"); b=$(e \"$@\" --sigma-reading variance); c=$(e \"$@\"); test -n \"$a\" && test -n \"$b\" && test \"$a\" = \"$c\" && test \"$a\" != \"$b\""
   ${sim} --scheme mppi-3dvs --samples 32 --horizon 20 --duration 0.4 ${task113})
 cli_bad(${sim} mppi_threads_5 "--threads expects 1, 2, 3 or 4" --scheme mppi-ibvs ${task113} --threads 5)
 cli_bad(${sim} mppi_visibility_eq19 "--visibility expects none, eq17 or eq18" --scheme mppi-ibvs ${task113} --visibility eq19)
@@ -69,7 +69,7 @@ cli_bad(${sim} mppi_occlude_5 "--occlude expects POINT (1..4) START DURATION [s]
 # A later flag overrides an earlier one, and a profile is applied before
 # every flag wherever it stands: the same run, the same summary.
 add_test(NAME cli.mppi_flags_in_command_line_order_and_profile_first COMMAND sh -c
-  "s() { \"$0\" --scheme mppi-ibvs --samples 32 --horizon 20 --duration 0.3 $1 --init 0.44 -0.23 -1.35 10.95 -20.48 -50.15 | sed 's/,\"max_compute_ms\":[^,]*//'; }; a=$(s '--profile default --no-antithetic'); b=$(s '--antithetic --no-antithetic --profile default'); c=$(s '--profile default'); test -n \"$a\" && test \"$a\" = \"$b\" && test \"$a\" != \"$c\""
+  "s() { \"$0\" --scheme mppi-ibvs --samples 32 --horizon 20 --duration 0.3 $1 --init 0.44 -0.23 -1.35 10.95 -20.48 -50.15 | sed 's/,\"max_compute_ms\":[^,]*//'; }; a=$(s '--profile default --no-antithetic'); b=$(s '--antithetic --no-antithetic --profile default'); c=$(s '--profile default'); test -n \"$a\" && test -n \"$c\" && test \"$a\" = \"$b\" && test \"$a\" != \"$c\""
   ${sim})
 
 # mppi_vs_campaign: a smoke campaign end to end, sharded and merged with GNU
@@ -102,9 +102,10 @@ cli_bad(${campaign} campaign_stray_word "unknown argument 'stray'" stray)
 add_test(NAME cli.out_of_image_stop_ends_the_episode_continue_counts_and_goes_on COMMAND sh -c
   "s() { \"$0\" --scheme c-ibvs --depth-offset 2 --duration 30 --out-of-image $1 --init 0.44 -0.23 -1.35 10.95 -20.48 -50.15; }; a=$(s stop); b=$(s continue); n() { printf '%s' \"$1\" | grep -o \"\\\"$2\\\":[0-9]*\" | cut -d: -f2; }; test $(n \"$a\" points_out) -ge 1 && test $(n \"$a\" steps) -lt 1500 && test $(n \"$b\" points_out) -ge $(n \"$a\" points_out) && test $(n \"$b\" steps) -eq 1500"
   ${sim})
-# --depth-offset 0 is the default run; another offset changes it.
+# --depth-offset 0 is the default run; another offset changes it (and -.5
+# is -0.5, a number, not a flag).
 add_test(NAME cli.depth_offset_scales_the_depths_at_start COMMAND sh -c
-  "s() { \"$0\" --scheme mppi-ibvs --samples 32 --horizon 20 --duration 0.5 $1 --init 0.44 -0.23 -1.35 10.95 -20.48 -50.15 | sed 's/,\"max_compute_ms\":[^,]*//'; }; a=$(s ''); b=$(s '--depth-offset 0'); c=$(s '--depth-offset -0.5'); test -n \"$a\" && test \"$a\" = \"$b\" && test \"$a\" != \"$c\""
+  "s() { \"$0\" --scheme mppi-ibvs --samples 32 --horizon 20 --duration 0.5 $1 --init 0.44 -0.23 -1.35 10.95 -20.48 -50.15 | sed 's/,\"max_compute_ms\":[^,]*//'; }; a=$(s ''); b=$(s '--depth-offset 0'); c=$(s '--depth-offset -0.5'); e=$(s '--depth-offset -.5'); test -n \"$a\" && test -n \"$c\" && test \"$a\" = \"$b\" && test \"$a\" != \"$c\" && test \"$c\" = \"$e\""
   ${sim})
 cli_bad(${sim} depth_offset_for_pbvs "--depth-offset applies to the estimated depths of c-ibvs and mppi-ibvs" --scheme c-pbvs
         --depth-offset 0.5 ${task113})
@@ -114,7 +115,7 @@ cli_bad(${sim} w2_zero "--w2 expects a weight in (0, 1e6]" --scheme mppi-pbvs --
 cli_bad(${sim} out_of_image_later "--out-of-image expects stop or continue" --scheme c-ibvs --out-of-image later ${task113})
 # --w1 and --w2 reach MPPI-PBVS eq. 18: Table I's values are the default run.
 add_test(NAME cli.pbvs_eq18_weights_take_effect COMMAND sh -c
-  "s() { \"$0\" --scheme mppi-pbvs --visibility eq18 --samples 32 --horizon 20 --duration 0.5 $1 --init 0.44 -0.23 -1.35 10.95 -20.48 -50.15 | sed 's/,\"max_compute_ms\":[^,]*//'; }; a=$(s ''); b=$(s '--w1 35 --w2 150'); c=$(s '--w2 1'); d=$(s '--w1 1'); test -n \"$a\" && test \"$a\" = \"$b\" && test \"$a\" != \"$c\" && test \"$a\" != \"$d\""
+  "s() { \"$0\" --scheme mppi-pbvs --visibility eq18 --samples 32 --horizon 20 --duration 0.5 $1 --init 0.44 -0.23 -1.35 10.95 -20.48 -50.15 | sed 's/,\"max_compute_ms\":[^,]*//'; }; a=$(s ''); b=$(s '--w1 35 --w2 150'); c=$(s '--w2 1'); d=$(s '--w1 1'); test -n \"$a\" && test -n \"$c\" && test -n \"$d\" && test \"$a\" = \"$b\" && test \"$a\" != \"$c\" && test \"$a\" != \"$d\""
   ${sim})
 
 # mppi_vs_plot: a task's five figures, and an overlay of two runs that names
@@ -123,3 +124,8 @@ set(plot $<TARGET_FILE:mppi_vs_plot>)
 add_test(NAME cli.plot_task_and_overlay COMMAND sh -c
   "d=$2; mkdir -p $d && \"$0\" --scheme c-ibvs --duration 1 --init 0.44 -0.23 -1.35 10.95 -20.48 -50.15 --trajectory $d/a.csv >/dev/null && \"$0\" --scheme c-ibvs --duration 1 --depth-offset 1 --init 0.44 -0.23 -1.35 10.95 -20.48 -50.15 --trajectory $d/b.csv >/dev/null && \"$1\" task $d/a.csv $d/t && for f in image camera3d velocity pose error; do test -s $d/t-$f.svg || exit 1; done && \"$1\" overlay $d/o \"run A=$d/a.csv\" \"run B=$d/b.csv\" && test $(grep -c '>run A<' $d/o-image.svg) -eq 1 && test $(grep -c '>run B<' $d/o-camera3d.svg) -eq 1 && test $(grep -c '<polyline' $d/o-image.svg) -eq 12"
   ${sim} ${plot} ${CMAKE_CURRENT_BINARY_DIR}/plot)
+# The campaign checks the task flags as mppi_vs_sim does, --extra included;
+# --extra refuses what would not round-trip through the JSON lines.
+cli_bad(${campaign} campaign_extra_depth_offset_on_pbvs "--depth-offset applies to the estimated depths" --extra
+        "--depth-offset 0.5")
+cli_bad(${campaign} campaign_extra_non_ascii "--extra flags may not hold" --extra "--seed 1 café")

@@ -29,8 +29,9 @@ class FlagParser {
   FlagParser& operator=(const FlagParser&) = delete;
 
   /// A flag with up to `count` values. They stop at the next word that looks
-  /// like a flag (a negative number does not), so a missing value reaches the
-  /// handler as fewer values, and its message.
+  /// like a flag (a negative number does not, -.5 included), so that a
+  /// missing value reaches the handler as fewer values, or as one empty value
+  /// when there is none at all, and the user sees the handler's message.
   void add_valued(const std::string& name, int count, FlagHandler handle);
   /// A flag with one value, taken even if it starts with "--" (a list of
   /// flags: mppi_vs_campaign's --extra). Missing: "NAME expects a value".
