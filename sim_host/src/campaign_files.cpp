@@ -1,13 +1,12 @@
 // The campaign's data files and episode plan (campaign.hpp).
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
 #include <set>
 #include <sstream>
 
 #include "mppi_vs/sim/campaign.hpp"
 #include "mppi_vs/sim/cli.hpp"
+#include "mppi_vs/sim/text_numbers.hpp"
 
 namespace mppi_vs::sim {
 
@@ -35,20 +34,12 @@ std::string trim(const std::string& s) {
   return b == std::string::npos ? "" : s.substr(b, e - b + 1);
 }
 
+// Ids and counts: whole integers within +-1e6.
 bool to_int(const std::string& s, int& out) {
-  char* end = nullptr;
-  errno = 0;
-  const long v = std::strtol(s.c_str(), &end, 10);
-  if (s.empty() || *end != '\0' || errno != 0 || v < -1000000 || v > 1000000) return false;
+  long v = 0;
+  if (!parse_integer(s, -1000000, 1000000, v)) return false;
   out = static_cast<int>(v);
   return true;
-}
-
-bool to_double(const std::string& s, double& out) {
-  char* end = nullptr;
-  errno = 0;
-  out = std::strtod(s.c_str(), &end);
-  return !s.empty() && *end == '\0' && errno == 0 && std::isfinite(out);
 }
 
 // Reads the data lines of a file: no blank lines, no '#' comments, and the
@@ -133,7 +124,7 @@ bool load_poses(std::istream& in, const std::string& path, std::vector<CampaignP
     CampaignPose p;
     bool ok = f.size() == 7 && to_int(trim(f[0]), p.id) && p.id == static_cast<int>(poses.size()) + 1;
     for (size_t i = 0; ok && i < 6; ++i)  // |t| <= 100 m, |theta-u| <= 360 deg
-      ok = to_double(trim(f[i + 1]), p.paper_numbers[i]) && std::abs(p.paper_numbers[i]) <= (i < 3 ? 100.0 : 360.0);
+      ok = parse_double(trim(f[i + 1]), p.paper_numbers[i]) && std::abs(p.paper_numbers[i]) <= (i < 3 ? 100.0 : 360.0);
     if (!ok)
       return err = path + ":" + std::to_string(n) +
                    ": expected id (1, 2, ... in order) and 6 numbers (|t| <= 100 m, |theta-u| <= 360 deg)",

@@ -23,6 +23,7 @@
 #include "mppi_vs/model/camera.hpp"
 #include "mppi_vs/model/scene.hpp"
 #include "mppi_vs/sim/campaign.hpp"
+#include "mppi_vs/sim/text_numbers.hpp"
 #include "svg_plot.hpp"
 
 namespace mppi_vs::sim {
@@ -53,7 +54,9 @@ bool read_csv(const std::string& path, Table& t) {
   while (std::getline(f, line)) {
     std::istringstream in(line);
     std::vector<double> row;
-    while (std::getline(in, cell, ',')) row.push_back(std::strtod(cell.c_str(), nullptr));
+    double x = 0.0;  // "null" (a non-finite value) and text cells: NaN, not drawn
+    while (std::getline(in, cell, ','))
+      row.push_back(parse_double(cell, x) ? x : std::numeric_limits<double>::quiet_NaN());
     t.rows.push_back(row);
   }
   return !t.rows.empty() && t.column.count("t");
