@@ -166,7 +166,7 @@ class MppiCore {
   void simulate_block(const StateVector& x0, int b, float (*per_step)[kLanes], float (&total)[kLanes],
                       BlockSplit<kLanes>* split) const {
     GaussianLanes<kLanes> g;
-    g.seed(params_.seed, step_, static_cast<std::uint64_t>(b) * kLanes);
+    seed_block_streams(params_, step_, b, g);
     alignas(64) float x[kStateDim][kLanes];
     for (int i = 0; i < kStateDim; ++i)
       for (int l = 0; l < kLanes; ++l) x[i][l] = x0[i];
@@ -265,7 +265,7 @@ class MppiCore {
       cost_to_go<T, kLanes>(c);
     }
     GaussianLanes<kLanes> g;
-    g.seed(params_.seed, step_, static_cast<std::uint64_t>(b) * kLanes);
+    seed_block_streams(params_, step_, b, g);
     const float inv_lambda = 1.0f / params_.lambda;
     const bool adaptive = params_.ess_fraction > 0.0f;
     const int group = layout_.group_of_block(b);

@@ -83,18 +83,26 @@ struct GaussianLanes {
   alignas(64) std::uint64_t s0[L];
   alignas(64) std::uint64_t s1[L];
 
-  /// Seeds lane l with the stream of sample first_sample + l at control step.
-  void seed(std::uint64_t seed, std::uint64_t step, std::uint64_t first_sample) {
+  /// Seeds lane l with the stream of sample first_sample + stride l at the
+  /// control step (stride 2: the first samples of antithetic pairs, whose
+  /// second samples need no stream of their own).
+  void seed(std::uint64_t seed, std::uint64_t step, std::uint64_t first_sample, std::uint64_t stride = 1) {
     for (int l = 0; l < L; ++l) {
-      std::uint64_t st = stream_seed(seed, step, first_sample + static_cast<std::uint64_t>(l));
+      std::uint64_t st = stream_seed(seed, step, first_sample + stride * static_cast<std::uint64_t>(l));
       s0[l] = splitmix64(st);
       s1[l] = splitmix64(st) | 1u;  // never all zero
     }
   }
 
   /// Two standard normal numbers per lane from one 64-bit draw.
-  void next_pair(float (&z0)[L], float (&z1)[L]) {
-    for (int l = 0; l < L; ++l) {
+  void next_pair(float (&z0)[L], float (&z1)[L]) { next_pair_first<L>(z0, z1); }
+
+  /// next_pair on lanes 0 .. N - 1 only; the other lanes' streams stay where
+  /// they are.
+  template <int N>
+  void next_pair_first(float (&z0)[N], float (&z1)[N]) {
+    static_assert(N >= 1 && N <= L, "GaussianLanes: N lanes out of range");
+    for (int l = 0; l < N; ++l) {
       std::uint64_t x = s0[l];
       const std::uint64_t y = s1[l];
       s0[l] = y;

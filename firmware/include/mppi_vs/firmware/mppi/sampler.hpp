@@ -12,27 +12,53 @@
 
 namespace mppi_vs::mppi {
 
-/// The perturbations of block b [m/s, rad/s], sigma the standard deviations:
-/// lane 0 of each group's first block stays at du = 0 if the nominal sample
-/// is kept, and with antithetic pairs every odd lane mirrors the lane before
-/// it (its own stream is drawn, unused).
+/// Seeds the streams of block b at control step `step`: lane l is sample
+/// b L + l; with antithetic pairs lane m < L / 2 is sample b L + 2 m, the
+/// first of pair m (draw_block_noise mirrors it into the second).
+template <int L>
+void seed_block_streams(const MppiParams& p, std::uint64_t step, int b, GaussianLanes<L>& g) {
+  g.seed(p.seed, step, static_cast<std::uint64_t>(b) * L, p.antithetic ? 2u : 1u);
+}
+
+/// The perturbations of block b [m/s, rad/s], sigma the standard deviations,
+/// g seeded by seed_block_streams: lane 0 of each group's first block stays
+/// at du = 0 if the nominal sample is kept, and with antithetic pairs every
+/// odd lane mirrors the lane before it. Only the first sample of a pair
+/// draws from its stream, so the pairs cost half the draws.
 // Forced inline on SIMD targets (lane_math.hpp): called out of line, the
 // rollout's noise and controls lose their fusion with the lane loops (the
 // 2000 x 175 step took 1.4x as long).
 template <int L>
 MPPI_VS_LANE_INLINE void draw_block_noise(const MppiParams& p, const GroupLayout& layout, const float (&sigma)[6],
                                           GaussianLanes<L>& g, int b, float (&du)[6][L]) {
+  const bool nominal = p.keep_nominal_sample && b == layout.first_block(layout.group_of_block(b));
+  if (p.antithetic) {  // L is even: pairs never straddle blocks
+    constexpr int kPairs = L / 2;
+    alignas(64) float z[6][kPairs];
+    g.template next_pair_first<kPairs>(z[0], z[1]);
+    g.template next_pair_first<kPairs>(z[2], z[3]);
+    g.template next_pair_first<kPairs>(z[4], z[5]);
+    for (int j = 0; j < 6; ++j)
+      for (int m = 0; m < kPairs; ++m) {
+        const float d = sigma[j] * z[j][m];
+        du[j][2 * m] = d;
+        du[j][2 * m + 1] = -d;
+      }
+    if (nominal)
+      for (int j = 0; j < 6; ++j) {
+        du[j][0] = 0.0f;
+        du[j][1] = -0.0f;  // the mirror of 0, as the pair's rule gives it
+      }
+    return;
+  }
   alignas(64) float z[6][L];
   g.next_pair(z[0], z[1]);
   g.next_pair(z[2], z[3]);
   g.next_pair(z[4], z[5]);
   for (int j = 0; j < 6; ++j)
     for (int l = 0; l < L; ++l) du[j][l] = sigma[j] * z[j][l];
-  if (p.keep_nominal_sample && b == layout.first_block(layout.group_of_block(b)))
+  if (nominal)
     for (int j = 0; j < 6; ++j) du[j][0] = 0.0f;
-  if (p.antithetic)  // L is even: pairs never straddle blocks
-    for (int j = 0; j < 6; ++j)
-      for (int l = 1; l < L; l += 2) du[j][l] = -du[j][l - 1];
 }
 
 /// The controls of block b at one step, v = g(M + du) with M = means[group]
