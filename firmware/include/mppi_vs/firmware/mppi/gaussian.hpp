@@ -95,28 +95,38 @@ struct GaussianLanes {
   }
 
   /// Two standard normal numbers per lane from one 64-bit draw.
-  void next_pair(float (&z0)[L], float (&z1)[L]) { next_pair_first<L>(z0, z1); }
-
-  /// next_pair on lanes 0 .. N - 1 only; the other lanes' streams stay where
-  /// they are.
-  template <int N>
-  void next_pair_first(float (&z0)[N], float (&z1)[N]) {
-    static_assert(N >= 1 && N <= L, "GaussianLanes: N lanes out of range");
-    for (int l = 0; l < N; ++l) {
-      std::uint64_t x = s0[l];
-      const std::uint64_t y = s1[l];
-      s0[l] = y;
-      x ^= x << 23;
-      s1[l] = x ^ y ^ (x >> 17) ^ (y >> 26);
-      const std::uint64_t r = s1[l] + y;
-      // u1 in (0, 1] from the top 24 bits, the angle from the next 24.
-      const float u1 = static_cast<float>(static_cast<std::uint32_t>(r >> 40) + 1u) * 0x1.0p-24f;
-      const float radius = dmath::sqrt(-2.0f * detail::log_unit(u1));
-      float s, c;
-      detail::sincos_turns24(static_cast<std::uint32_t>(r >> 16) & 0xFFFFFFu, s, c);
-      z0[l] = radius * c;
-      z1[l] = radius * s;
+  void next_pair(float (&z0)[L], float (&z1)[L]) {
+    float z[2][L];
+    next_pairs_first<L, 1>(z);
+    for (int l = 0; l < L; ++l) {
+      z0[l] = z[0][l];
+      z1[l] = z[1][l];
     }
+  }
+
+  /// P successive next_pair draws on lanes 0 .. N - 1 only, pair p into
+  /// z[2 p] and z[2 p + 1]; the other lanes' streams stay where they are.
+  /// One call for the P draws lets the lanes' P Box-Muller chains (a divide,
+  /// a polynomial, a square root) overlap.
+  template <int N, int P>
+  void next_pairs_first(float (&z)[2 * P][N]) {
+    static_assert(N >= 1 && N <= L && P >= 1, "GaussianLanes: N lanes out of range");
+    for (int l = 0; l < N; ++l)
+      for (int p = 0; p < P; ++p) {
+        std::uint64_t x = s0[l];
+        const std::uint64_t y = s1[l];
+        s0[l] = y;
+        x ^= x << 23;
+        s1[l] = x ^ y ^ (x >> 17) ^ (y >> 26);
+        const std::uint64_t r = s1[l] + y;
+        // u1 in (0, 1] from the top 24 bits, the angle from the next 24.
+        const float u1 = static_cast<float>(static_cast<std::uint32_t>(r >> 40) + 1u) * 0x1.0p-24f;
+        const float radius = dmath::sqrt(-2.0f * detail::log_unit(u1));
+        float s, c;
+        detail::sincos_turns24(static_cast<std::uint32_t>(r >> 16) & 0xFFFFFFu, s, c);
+        z[2 * p][l] = radius * c;
+        z[2 * p + 1][l] = radius * s;
+      }
   }
 };
 

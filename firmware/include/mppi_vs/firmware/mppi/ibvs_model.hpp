@@ -8,6 +8,7 @@
 // q_j [m, rad] at 12 + j.
 #pragma once
 
+#include <cstdint>
 #include <limits>
 
 #include "mppi_vs/firmware/feature_frame.hpp"
@@ -16,6 +17,7 @@
 #include "mppi_vs/firmware/mppi/proposals.hpp"
 #include "mppi_vs/model/afma6.hpp"
 #include "mppi_vs/model/interaction.hpp"
+#include "mppi_vs/model/lane_math.hpp"
 #include "mppi_vs/model/pinv.hpp"
 
 namespace mppi_vs::mppi {
@@ -93,24 +95,29 @@ struct IbvsModel {
 
   template <int L>
   void cost(const float (&x)[kStateDim][L], float (&q)[L]) const {
-    const float w = cam_hat.width, h = cam_hat.height;
-    alignas(64) float sq[L] = {};
-    alignas(64) float out[L] = {};
-    alignas(64) float deep[L] = {};  // 0/1 flags as floats: no branch in the lane loops
-    for (int i = 0; i < kNumPoints; ++i) {
-      const float su = s_star[2 * i], sv = s_star[2 * i + 1];
-      for (int l = 0; l < L; ++l) {
-        const float u = x[2 * i][l], v = x[2 * i + 1][l], Z = x[2 * kNumPoints + i][l];
-        const float eu = u - su, ev = v - sv;
-        sq[l] += eu * eu + ev * ev;
-        const bool inside = (u >= 0.0f) & (u <= w) & (v >= 0.0f) & (v <= h) & (Z > 0.0f);
-        out[l] = inside ? out[l] : 1.0f;
-        deep[l] = Z > z_max ? 1.0f : deep[l];
-      }
-    }
+    const float w = cam_hat.width, h = cam_hat.height, z_bound = z_max, c2 = z_max_cost, qw = q_weight;
     const float c1 = visibility ? visibility_cost : 0.0f;
-    for (int l = 0; l < L; ++l)
-      q[l] = q_weight * sq[l] + (out[l] > 0.0f ? c1 : 0.0f) + (deep[l] > 0.0f ? z_max_cost : 0.0f);
+    float su[kNumPoints], sv[kNumPoints];
+    for (int i = 0; i < kNumPoints; ++i) {
+      su[i] = s_star[2 * i];
+      sv[i] = s_star[2 * i + 1];
+    }
+    // Lanes outside, masks instead of ternaries: the form GCC vectorizes
+    // (lane_math.hpp); with the points outside it unrolled the lanes into
+    // branches.
+    for (int l = 0; l < L; ++l) {
+      float sq = 0.0f;
+      std::uint32_t out = 0u, deep = 0u;
+      for (int i = 0; i < kNumPoints; ++i) {
+        const float u = x[2 * i][l], v = x[2 * i + 1][l], Z = x[2 * kNumPoints + i][l];
+        const float eu = u - su[i], ev = v - sv[i];
+        sq += eu * eu + ev * ev;
+        using lanes::mask;
+        out |= ~(mask(u >= 0.0f) & mask(u <= w) & mask(v >= 0.0f) & mask(v <= h) & mask(Z > 0.0f));
+        deep |= mask(Z > z_bound);
+      }
+      q[l] = qw * sq + lanes::select(out, c1, 0.0f) + lanes::select(deep, c2, 0.0f);
+    }
     joints.add_cost<kJoint0>(x, q);
   }
 

@@ -9,10 +9,12 @@
 // term off keeps its bits).
 #pragma once
 
+#include <cstdint>
 #include <limits>
 
 #include "mppi_vs/firmware/status.hpp"
 #include "mppi_vs/model/afma6.hpp"
+#include "mppi_vs/model/lane_math.hpp"
 
 namespace mppi_vs::mppi {
 
@@ -97,17 +99,23 @@ struct JointLimitTerm {
   template <int kRow0, int D, int L>
   void add_cost(const float (&x)[D][L], float (&q)[L]) const {
     if (!enabled) return;
-    alignas(64) float beyond[L] = {};  // 0/1 flags as floats: no branch in the lane loops
+    float lo[6], hi[6];
     for (int j = 0; j < 6; ++j) {
       // A NaN reading compares false and keeps the bound (its state is NaN and refused anyway).
-      const float lo = q_now[j] < q_lo[j] ? q_now[j] : q_lo[j];
-      const float hi = q_now[j] > q_hi[j] ? q_now[j] : q_hi[j];
-      for (int l = 0; l < L; ++l) {
-        const float qj = x[kRow0 + j][l];
-        beyond[l] = ((qj < lo) | (qj > hi)) ? 1.0f : beyond[l];
-      }
+      lo[j] = q_now[j] < q_lo[j] ? q_now[j] : q_lo[j];
+      hi[j] = q_now[j] > q_hi[j] ? q_now[j] : q_hi[j];
     }
-    for (int l = 0; l < L; ++l) q[l] += beyond[l] > 0.0f ? cost : 0.0f;
+    // Lanes outside, masks instead of ternaries: the form GCC vectorizes
+    // (lane_math.hpp); with the joints outside it unrolled the lanes into
+    // branches.
+    for (int l = 0; l < L; ++l) {
+      std::uint32_t beyond = 0u;
+      for (int j = 0; j < 6; ++j) {
+        const float qj = x[kRow0 + j][l];
+        beyond |= lanes::mask(qj < lo[j]) | lanes::mask(qj > hi[j]);
+      }
+      q[l] += lanes::select(beyond, cost, 0.0f);
+    }
   }
 };
 

@@ -35,9 +35,7 @@ MPPI_VS_LANE_INLINE void draw_block_noise(const MppiParams& p, const GroupLayout
   if (p.antithetic) {  // L is even: pairs never straddle blocks
     constexpr int kPairs = L / 2;
     alignas(64) float z[6][kPairs];
-    g.template next_pair_first<kPairs>(z[0], z[1]);
-    g.template next_pair_first<kPairs>(z[2], z[3]);
-    g.template next_pair_first<kPairs>(z[4], z[5]);
+    g.template next_pairs_first<kPairs, 3>(z);
     for (int j = 0; j < 6; ++j)
       for (int m = 0; m < kPairs; ++m) {
         const float d = sigma[j] * z[j][m];
@@ -52,9 +50,7 @@ MPPI_VS_LANE_INLINE void draw_block_noise(const MppiParams& p, const GroupLayout
     return;
   }
   alignas(64) float z[6][L];
-  g.next_pair(z[0], z[1]);
-  g.next_pair(z[2], z[3]);
-  g.next_pair(z[4], z[5]);
+  g.template next_pairs_first<L, 3>(z);
   for (int j = 0; j < 6; ++j)
     for (int l = 0; l < L; ++l) du[j][l] = sigma[j] * z[j][l];
   if (nominal)
@@ -75,14 +71,23 @@ MPPI_VS_LANE_INLINE void draw_block_controls(const MppiParams& p, const GroupLay
   const int group = layout.group_of_block(b);
   const float* mean = means[group];
   const float k_quad = 0.5f * (1.0f - 1.0f / p.nu);
-  for (int l = 0; l < L; ++l) cc[l] = 0.0f;
+  // The six components' constants in local arrays and the lanes in the outer
+  // loop: written with the components outside, GCC unrolled the lanes and
+  // vectorized across the components with shuffles (5x the instructions).
+  float u[6], lo[6], hi[6];
   for (int j = 0; j < 6; ++j) {
-    const float u = mean[j], lo = p.u_min(j), hi = p.u_max(j), rj = r[j];
-    for (int l = 0; l < L; ++l) {
-      const float x = u + du[j][l];
-      v[j][l] = x < lo ? lo : (x > hi ? hi : x);  // g(v) inside the dynamics
-      cc[l] += rj * (k_quad * du[j][l] * du[j][l] + u * du[j][l] + 0.5f * u * u);
+    u[j] = mean[j];
+    lo[j] = p.u_min(j);
+    hi[j] = p.u_max(j);
+  }
+  for (int l = 0; l < L; ++l) {
+    float cost = 0.0f;
+    for (int j = 0; j < 6; ++j) {
+      const float d = du[j][l], x = u[j] + d;
+      v[j][l] = x < lo[j] ? lo[j] : (x > hi[j] ? hi[j] : x);  // g(v) inside the dynamics
+      cost += r[j] * (k_quad * d * d + u[j] * d + 0.5f * u[j] * u[j]);
     }
+    cc[l] = cost;
   }
   if constexpr (kSplit)
     if (layout.mixed()) split->add_cross_terms(layout, group, means, r, du);
