@@ -38,12 +38,12 @@ std::pair<test::ReferenceMppi::Dynamics, test::ReferenceMppi::Cost> reference_ib
 
 // 3DVS and PBVS: the reference rolls out eq. 3 and eq. 16 with model/'s
 // interaction matrices in double; the core uses its float lane kernels.
-template <class Model>
+template <class Model, int K = kK>
 double max_gap_against_reference(const Model& model, MppiParams p, test::ReferenceMppi::Dynamics f,
                                  test::ReferenceMppi::Cost q, const Eigen::VectorXd& x0d) {
-  MppiCore<Model, kK, kT> core;
+  MppiCore<Model, K, kT> core;
   EXPECT_EQ(core.configure(p, model), Status::kOk);
-  test::ReferenceMppi ref(kK, kT, p, std::move(f), std::move(q));
+  test::ReferenceMppi ref(K, kT, p, std::move(f), std::move(q));
   float x0[Model::kStateDim] = {};  // the joint rows (term off) stay zero
   for (int i = 0; i < static_cast<int>(x0d.size()); ++i) x0[i] = static_cast<float>(x0d(i));
   double gap = 0.0;
@@ -130,10 +130,11 @@ TEST(MppiReference, Dvs3dAndPbvsAgreeWithReference) {
   EXPECT_LT(max_gap_against_reference(m18, p, f18, q18, x18), 2e-3);
 }
 
+template <int K = kK>
 double max_relative_gap(const MppiParams& p, InteractionCase c) {
   auto fq = reference_ibvs(c);
-  return max_gap_against_reference(ibvs_model(c), p, std::move(fq.first), std::move(fq.second),
-                                   test::reference_ibvs_state(test::frame_at(kStart)));
+  return max_gap_against_reference<IbvsModel, K>(ibvs_model(c), p, std::move(fq.first), std::move(fq.second),
+                                                 test::reference_ibvs_state(test::frame_at(kStart)));
 }
 
 TEST(MppiReference, IbvsAgreesWithReferenceAtPaperTemperature) {
@@ -165,6 +166,13 @@ TEST(MppiReference, AntitheticPairsAgreeWithReference) {
   p.keep_nominal_sample = true;
   p.set_bounds(0.5f, 0.3f);
   EXPECT_LT(max_relative_gap(p, InteractionCase::kCurrent), 2e-4);
+  // A partial last block (56 = 3 x 16 + 8): a pair's two samples sit in the
+  // two halves of a block's lanes (block_sample_of_lane), so the samples past
+  // K are lanes 4-7 and 12-15; each step's cost-to-go weights too.
+  p.antithetic = true;
+  EXPECT_LT(max_relative_gap<56>(p, InteractionCase::kCurrent), 2e-4);
+  p.weighting = Weighting::kCostToGo;
+  EXPECT_LT(max_relative_gap<56>(p, InteractionCase::kCurrent), 2e-4);
 }
 
 TEST(MppiReference, SmoothingIsTheQuadraticLeastSquaresFit) {

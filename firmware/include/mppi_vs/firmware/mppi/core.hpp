@@ -59,6 +59,10 @@ class MppiCore {
     configured_ = true;
     params_ = params;
     model_ = model;
+    for (int l = 0; l < kLanes; ++l) {
+      lane_sample_[l] = block_sample_of_lane<kLanes>(params.antithetic, l);
+      sample_lane_[lane_sample_[l]] = l;
+    }
     for (int j = 0; j < 6; ++j) {
       sigma_[j] = dmath::sqrt(params.sigma2(j));
       r_[j] = 0.5f * params.lambda / control_cost_variance(params, j);  // R = lambda/2 inv(Sigma_u)
@@ -214,8 +218,9 @@ class MppiCore {
       simulate_block<true>(x0, b, nullptr, total, &split);  // whole-trajectory weighting (validate())
     else
       simulate_block<false>(x0, b, ctg ? scratch_[w] : nullptr, total, nullptr);
-    for (int l = 0; l < kLanes && b * kLanes + l < K; ++l) {
-      const int k = b * kLanes + l;
+    for (int l = 0; l < kLanes; ++l) {
+      const int k = b * kLanes + lane_sample_[l];
+      if (k >= K) continue;  // the last block may be partial
       cost_[k] = finite_or_inf(total[l]);
       if (!split_costs) continue;
       float correction = 0.0f;
@@ -229,7 +234,8 @@ class MppiCore {
     if (!ctg) return;
     cost_to_go<T, kLanes>(scratch_[w]);
     for (int t = 0; t < T; ++t)
-      for (int l = 0; l < kLanes && b * kLanes + l < K; ++l) {
+      for (int l = 0; l < kLanes; ++l) {
+        if (b * kLanes + lane_sample_[l] >= K) continue;
         const float s = finite_or_inf(scratch_[w][t][l]);
         if (s < ctg_min_[w][t]) ctg_min_[w][t] = s;
       }
@@ -277,18 +283,27 @@ class MppiCore {
       if (t == 0 || params_.weighting == Weighting::kCostToGo) {
         weight_sum = 0.0f;
         for (int l = 0; l < kLanes; ++l) {
-          const int k = b * kLanes + l;
+          const int k = b * kLanes + lane_sample_[l];
           const float s = k >= K ? std::numeric_limits<float>::infinity()
                                  : (params_.weighting == Weighting::kCostToGo ? finite_or_inf(c[t][l]) : cost_[k]);
           weight[l] = adaptive ? (k >= K ? 0.0f : weight_exp(-exponent_[k])) : weight_exp(-(s - min_[t]) * inv_lambda);
-          weight_sum += weight[l];
         }
+        for (int i = 0; i < kLanes; ++i) weight_sum += weight[sample_lane_[i]];
       }
-      // The block's sum in lane order (fixed, so deterministic), then one
-      // exact fixed-point addition per block.
-      float block_sum[6] = {};
+      // The block's sums in sample order (fixed, so deterministic), then one
+      // exact fixed-point addition per block. The products run across the
+      // lanes; the six sums run side by side as scalar chains (written as
+      // one loop over the lanes per component, GCC transposed the products
+      // with shuffles, 1.5x the time).
+      alignas(64) float product[6][kLanes];
       for (int j = 0; j < 6; ++j)
-        for (int l = 0; l < kLanes; ++l) block_sum[j] += weight[l] * du[j][l];
+        for (int l = 0; l < kLanes; ++l) product[j][l] = weight[l] * du[j][l];
+      float block_sum[6] = {};
+#pragma GCC unroll 1
+      for (int i = 0; i < kLanes; ++i) {
+        const int l = sample_lane_[i];
+        for (int j = 0; j < 6; ++j) block_sum[j] += product[j][l];
+      }
       if (group != kPlanGroup) {  // V - U = (M - U) + du
         const float* mean = group_mean(group, t);
         for (int j = 0; j < 6; ++j) block_sum[j] += weight_sum * (mean[j] - u_[t][j]);
@@ -319,6 +334,8 @@ class MppiCore {
   float u_[T][6] = {};
   SavitzkyGolay9 smoother_;
   bool skipped_[W] = {};
+  // Lane l of a block holds sample lane_sample_[l] of it (block_sample_of_lane), sample i sits in lane sample_lane_[i].
+  int lane_sample_[kLanes] = {}, sample_lane_[kLanes] = {};
   float cost_[K] = {};
   float state_cost_[K] = {};  // dt sum q, when the temperature adapts or groups mix
   float log_ratio_[K] = {};   // the control cost (with the mixture correction) / lambda

@@ -12,19 +12,32 @@
 
 namespace mppi_vs::mppi {
 
-/// Seeds the streams of block b at control step `step`: lane l is sample
-/// b L + l; with antithetic pairs lane m < L / 2 is sample b L + 2 m, the
-/// first of pair m (draw_block_noise mirrors it into the second).
+/// Which sample of its block lane l holds (0 .. L - 1, an offset from the
+/// block's first sample). With antithetic pairs the pairs' first samples
+/// fill the lower half of the lanes in order and their mirrors the upper
+/// half (lane m: sample 2 m, lane L / 2 + m: sample 2 m + 1), so that a pair
+/// is drawn with two contiguous stores instead of an interleave; otherwise
+/// lane l holds sample l. The rollout does not care where a sample sits;
+/// what sums over samples (core.hpp) walks them in sample order.
+template <int L>
+constexpr int block_sample_of_lane(bool antithetic, int l) {
+  return !antithetic ? l : (l < L / 2 ? 2 * l : 2 * (l - L / 2) + 1);
+}
+
+/// Seeds the streams of block b at control step `step`: lane l draws for
+/// sample b L + block_sample_of_lane(l); with antithetic pairs only the
+/// lower half draws (the pairs' first samples, b L + 2 m in lane m).
 template <int L>
 void seed_block_streams(const MppiParams& p, std::uint64_t step, int b, GaussianLanes<L>& g) {
   g.seed(p.seed, step, static_cast<std::uint64_t>(b) * L, p.antithetic ? 2u : 1u);
 }
 
-/// The perturbations of block b [m/s, rad/s], sigma the standard deviations,
-/// g seeded by seed_block_streams: lane 0 of each group's first block stays
-/// at du = 0 if the nominal sample is kept, and with antithetic pairs every
-/// odd lane mirrors the lane before it. Only the first sample of a pair
-/// draws from its stream, so the pairs cost half the draws.
+/// The perturbations of block b [m/s, rad/s] in the lanes of
+/// block_sample_of_lane, sigma the standard deviations, g seeded by
+/// seed_block_streams: the first sample of each group's first block stays at
+/// du = 0 if the nominal sample is kept, and with antithetic pairs each
+/// second sample mirrors the first. Only the first sample of a pair draws
+/// from its stream, so the pairs cost half the draws.
 // Forced inline on SIMD targets (lane_math.hpp): called out of line, the
 // rollout's noise and controls lose their fusion with the lane loops (the
 // 2000 x 175 step took 1.4x as long).
@@ -39,13 +52,13 @@ MPPI_VS_LANE_INLINE void draw_block_noise(const MppiParams& p, const GroupLayout
     for (int j = 0; j < 6; ++j)
       for (int m = 0; m < kPairs; ++m) {
         const float d = sigma[j] * z[j][m];
-        du[j][2 * m] = d;
-        du[j][2 * m + 1] = -d;
+        du[j][m] = d;
+        du[j][kPairs + m] = -d;
       }
     if (nominal)
       for (int j = 0; j < 6; ++j) {
         du[j][0] = 0.0f;
-        du[j][1] = -0.0f;  // the mirror of 0, as the pair's rule gives it
+        du[j][kPairs] = -0.0f;  // the mirror of 0, as the pair's rule gives it
       }
     return;
   }
