@@ -29,8 +29,9 @@ files=$(ls "$out"/test*.jsonl "$out"/board.jsonl 2>/dev/null || true)
     echo "709d1e1), which changes an episode only if a joint reading enters the margin. Tests 10,"
     echo "19, 28 and 29 were rerun in full with it: in each, exactly the six episodes of the poses"
     echo "that start inside the margin (23, 33, 71, 80, 92, 100) changed, and the other 114 lines"
-    echo "are the same bits. In ${PARTIAL_FILES} only the episodes of the poses that start inside"
-    echo "the margin were rerun (the fresh set's: 2, 10, 34); the other lines are the previous"
+    echo "are the same bits. Tests 1 and 12 and the fresh 60 had those episodes rerun first, then"
+    echo "were rerun in full: every line came out the same. In ${PARTIAL_FILES} only the episodes of"
+    echo "the poses that start inside the margin were rerun; the other lines are the previous"
     echo "build's, to be confirmed by a full rerun."
   fi
   echo
