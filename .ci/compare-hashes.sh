@@ -15,7 +15,7 @@ qemu_m7() {
     -icount shift=0,align=off,sleep=off -kernel "build/m7/platform/board/mppi_vs_image_$1.elf" 2>&1
 }
 m7=""
-for img in embedded paper joint_term default; do
+for img in embedded paper joint_term default k100; do
   h=$(qemu_m7 "$img" | sed -n 's/^hash=\([0-9a-f]*\) .*/\1/p' || true)
   m7+="hash $img=$h"$'\n'
 done
@@ -25,7 +25,7 @@ echo "x86-64:";  echo "$host"
 echo "aarch64:"; echo "$a64"
 echo "cortex-m7:"; printf '%s' "$m7"
 status=0
-for cfg in embedded paper joint_term default ibvs_case1 ibvs_case2 ibvs_case3 3dvs pbvs_none pbvs_eq17 pbvs_eq18; do
+for cfg in embedded paper joint_term default k100 ibvs_case1 ibvs_case2 ibvs_case3 3dvs pbvs_none pbvs_eq17 pbvs_eq18; do
   a=$(echo "$host" | sed -n "s/^hash $cfg=//p"); b=$(echo "$a64" | sed -n "s/^hash $cfg=//p")
   c=$(printf '%s' "$m7" | sed -n "s/^hash $cfg=//p")
   if [ -n "$a" ] && [ "$a" = "$b" ] && [ "$a" = "$c" ]; then echo "$cfg: identical ($a)"; else echo "$cfg: DIFFERENT"; status=1; fi

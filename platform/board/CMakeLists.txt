@@ -37,6 +37,7 @@ mppi_vs_add_image(mppi_vs_image_embedded mps2_an500_budget.ld)
 mppi_vs_add_image(mppi_vs_image_paper mps2_an500_full.ld MPPI_VS_IMAGE_PAPER)
 mppi_vs_add_image(mppi_vs_image_joint_term mps2_an500_budget.ld MPPI_VS_IMAGE_JOINT_TERM)
 mppi_vs_add_image(mppi_vs_image_default mps2_an500_budget.ld MPPI_VS_IMAGE_DEFAULT)
+mppi_vs_add_image(mppi_vs_image_k100 mps2_an500_budget.ld MPPI_VS_IMAGE_K100)
 mppi_vs_add_image(mppi_vs_image_sweep mps2_an500_full.ld MPPI_VS_IMAGE_SWEEP)
 # Joints over UART0 (interrupt-driven); it needs the joint controller's byte
 # stream, which the host build writes (board.joint_link_over_uart below).
@@ -53,14 +54,14 @@ add_test(NAME board.images_reference_no_allocator
          COMMAND sh -c "! ${CMAKE_NM} \"$0\" \"$@\" | grep -E ' (U|T) (malloc|free|calloc|realloc|_Znwj|_Znaj)$'"
                  $<TARGET_FILE:mppi_vs_image_embedded> $<TARGET_FILE:mppi_vs_image_paper>
                  $<TARGET_FILE:mppi_vs_image_joint_term> $<TARGET_FILE:mppi_vs_image_default>
-                 $<TARGET_FILE:mppi_vs_image_sweep>
+                 $<TARGET_FILE:mppi_vs_image_k100> $<TARGET_FILE:mppi_vs_image_sweep>
                  $<TARGET_FILE:mppi_vs_image_joint_link>)
 
 # The cross-target check: needs the host-release, aarch64 and m7 preset builds.
 option(MPPI_VS_CROSS_HASH_CHECK "Compare the command hashes of the x86-64, aarch64 and M7 builds" OFF)
 if(MPPI_VS_CROSS_HASH_CHECK)
   add_test(NAME board.hashes_identical_on_x86_64_aarch64_m7 COMMAND bash ${PROJECT_SOURCE_DIR}/.ci/compare-hashes.sh)
-  set_tests_properties(board.hashes_identical_on_x86_64_aarch64_m7 PROPERTIES DEPENDS "board.mppi_vs_image_embedded;board.mppi_vs_image_paper;board.mppi_vs_image_joint_term;board.mppi_vs_image_default;board.mppi_vs_image_sweep")
+  set_tests_properties(board.hashes_identical_on_x86_64_aarch64_m7 PROPERTIES DEPENDS "board.mppi_vs_image_embedded;board.mppi_vs_image_paper;board.mppi_vs_image_joint_term;board.mppi_vs_image_default;board.mppi_vs_image_k100;board.mppi_vs_image_sweep")
   # The joint-link image with the host's stream on its UART.
   add_test(NAME board.joint_link_over_uart
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_joint_link_image.sh

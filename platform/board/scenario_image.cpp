@@ -7,7 +7,8 @@
 // MPPI_VS_IMAGE_PAPER selects the paper's configuration (2000 x 175),
 // MPPI_VS_IMAGE_JOINT_TERM the embedded one with the joint-limit term,
 // MPPI_VS_IMAGE_DEFAULT the board's configuration (64 x 56 with the
-// default profile and the joint-limit term), MPPI_VS_IMAGE_SWEEP the scheme sweep (every other MPPI model, one
+// default profile and the joint-limit term), MPPI_VS_IMAGE_K100 the same at
+// the paper's K = 100, T = 175, MPPI_VS_IMAGE_SWEEP the scheme sweep (every other MPPI model, one
 // after the other, scheme_sweep.hpp: exit 0 if every hash is the host's, else 1); otherwise the embedded one.
 #include <cinttypes>
 #include <cstdio>
@@ -32,6 +33,12 @@ constexpr int kSteps = kTask113PaperSteps;
 constexpr std::uint64_t kExpectedHash = kTask113HashPaper;
 constexpr const char* kConfig = "paper 2000x175";
 constexpr bool kJointTerm = false;
+#elif defined(MPPI_VS_IMAGE_K100)
+using Controller = scenario::K100Controller;
+constexpr int kSteps = kTask113Steps;
+constexpr std::uint64_t kExpectedHash = kTask113HashK100;
+constexpr const char* kConfig = "board at the paper's Test 10 size: 100x175, default profile, joint-limit term";
+constexpr bool kJointTerm = true;
 #elif defined(MPPI_VS_IMAGE_DEFAULT)
 using Controller = scenario::BoardController;
 constexpr int kSteps = kTask113Steps;
@@ -129,7 +136,7 @@ int main() {
   platform::SysTickClock clock;
   clock.start();
   const double tpi = ticks_per_instruction(clock);
-#if defined(MPPI_VS_IMAGE_DEFAULT)
+#if defined(MPPI_VS_IMAGE_DEFAULT) || defined(MPPI_VS_IMAGE_K100)
   const Status configured = scenario::configure_ibvs_default(g_controller, kTask113Target);
 #else
   const Status configured = scenario::configure_ibvs_case0(g_controller, kTask113Target, kJointTerm);

@@ -144,6 +144,10 @@ std::string task113_scenario_source() {
                 static_cast<unsigned long long>(
                     host_hash<scenario::BoardController>(rec, kScenarioSteps, true, mppi::MppiParams{})));
   s += buf;
+  std::snprintf(buf, sizeof buf, "inline constexpr unsigned long long kTask113HashK100 = 0x%016llxull;\n",
+                static_cast<unsigned long long>(
+                    host_hash<scenario::K100Controller>(rec, kScenarioSteps, true, mppi::MppiParams{})));
+  s += buf;
   s += "// The scheme sweep (scheme_sweep.hpp), in SweepScheme order; 0 for a replay that failed.\n"
        "inline constexpr unsigned long long kTask113HashSweep[" +
        std::to_string(scenario::kSweepSchemes) + "] = {\n";

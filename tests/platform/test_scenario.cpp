@@ -67,6 +67,20 @@ TEST(Scenario, DefaultConfigurationMatchesHostHash) {
   EXPECT_NE(r.hash, kTask113HashJointTerm);
 }
 
+// The board's configuration at the paper's K = 100, T = 175 (a partial last
+// block of lanes): its own bits, not the 64 x 56 run's.
+TEST(Scenario, K100ConfigurationMatchesHostHash) {
+  auto c = std::make_unique<scenario::K100Controller>();
+  ASSERT_EQ(scenario::configure_ibvs_default(*c, kTask113Target), Status::kOk);
+  const afma6::Joints<double> q = scenario::joint_term_reading();
+  const scenario::ReplayResult r = scenario::replay(
+      *c, kTask113, kTask113Steps, [] { return std::uint64_t{0}; }, &q);
+  std::printf("hash k100=%016" PRIx64 "\n", r.hash);
+  EXPECT_EQ(r.status, Status::kOk);
+  EXPECT_EQ(r.hash, kTask113HashK100);
+  EXPECT_NE(r.hash, kTask113HashDefault);
+}
+
 // Every other MPPI model (IBVS CASE #1-#3, 3DVS, PBVS with each visibility
 // variant) replayed on this target gives the host's bits: their lane kernels
 // are vectorized differently on each architecture. The hashes must differ

@@ -3,7 +3,7 @@
 // the embedded size and at the paper's size, one worker (the board's), the
 // embedded size with the joint-limit term, and the board's configuration:
 // the embedded size with the default profile (MppiParams' defaults and the
-// joint-limit term).
+// joint-limit term), and the same at the paper's K = 100, T = 175.
 #pragma once
 
 #include "mppi_vs/firmware/mppi/controller.hpp"
@@ -23,6 +23,13 @@ using EmbeddedController = mppi::MppiController<mppi::IbvsModel, kEmbeddedSample
 inline constexpr int kBoardSamples = 64;
 inline constexpr int kBoardHorizon = 56;
 using BoardController = mppi::MppiController<mppi::IbvsModel, kBoardSamples, kBoardHorizon, 1>;
+/// The paper's smallest size that servos (its Test 10: K = 100, T = 175) in
+/// the board's configuration (default profile, joint-limit term): the size
+/// the Cortex-M7 is to run in 16 ms (toolchain/README.md gives its cycles).
+/// K is not a multiple of the 16-lane block: the last block is partial.
+inline constexpr int kK100Samples = 100;
+inline constexpr int kK100Horizon = 175;
+using K100Controller = mppi::MppiController<mppi::IbvsModel, kK100Samples, kK100Horizon, 1>;
 /// The paper's configuration (Table I).
 using PaperController = mppi::MppiController<mppi::IbvsModel, 2000, 175, 1>;
 
