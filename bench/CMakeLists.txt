@@ -11,3 +11,6 @@ target_link_libraries(bench_episode_latency PRIVATE mppi_vs_sim mppi_vs_warnings
 
 add_executable(bench_joint_link platform/bench_joint_link.cpp)
 target_link_libraries(bench_joint_link PRIVATE mppi_vs_platform mppi_vs_warnings benchmark::benchmark_main)
+
+add_executable(bench_normal_table firmware/bench_normal_table.cpp)
+target_link_libraries(bench_normal_table PRIVATE mppi_vs_firmware mppi_vs_warnings benchmark::benchmark_main)

@@ -3,6 +3,7 @@
 // of the community's throughput figure.
 //   - every scheme at the paper's configuration, 1 and 2 threads;
 //   - MPPI-IBVS CASE #0 over K in {100, 500, 1000, 2000, 4000} x T in {50, 175, 250};
+//   - MPPI-IBVS under the paper's profile (the numpy peer's step);
 //   - the Gaussian generator alone;
 //   - the straightforward reference MPPI of the tests (double, dynamic Eigen,
 //     stored noise tensor) at the paper's configuration, for comparison.
@@ -119,6 +120,25 @@ void BM_MppiIbvsCase(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * 2000 * 175);
 }
 
+// MPPI-IBVS CASE #0 at the paper's size under the paper's profile (Table I's
+// sampler: no antithetic pairs, no noise-free sample, no groups, a fixed
+// temperature): the step bench/peers/numpy_mppi_ibvs.py writes in numpy.
+void BM_MppiIbvsPaperProfile(benchmark::State& state) {
+  using Controller = mppi::MppiController<mppi::IbvsModel, 2000, 175, 2>;
+  auto c = std::make_unique<Controller>();
+  if (c->configure(mppi::paper_params(), make_model<mppi::IbvsModel>(), kCam) != Status::kOk)
+    state.SkipWithError("configure");
+  const auto f = task113_frame();
+  c->reset(f);
+  platform::ThreadPool pool(static_cast<int>(state.range(0)));
+  Vec6<float> v;
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop idiom
+    benchmark::DoNotOptimize(c->step(f, v, pool));
+    benchmark::DoNotOptimize(v.data());
+  }
+  state.SetItemsProcessed(state.iterations() * 2000 * 175);
+}
+
 void BM_GaussianLanes(benchmark::State& state) {
   mppi::GaussianLanes<16> g;
   g.seed(1, 2, 0);
@@ -182,5 +202,6 @@ MPPI_VS_GRID(mppi::Dvs3dModel);
 MPPI_VS_GRID(mppi::PbvsModel<mppi::PbvsVisibility::kNone>);
 
 BENCHMARK(BM_MppiIbvsCase)->ArgName("case")->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_MppiIbvsPaperProfile)->ArgName("threads")->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_GaussianLanes);
 BENCHMARK(BM_ReferenceMppiIbvs)->Args({2000, 175})->Unit(benchmark::kMillisecond)->Iterations(3);

@@ -137,3 +137,24 @@ TEST(NoAllocation, MppiLoopTickWithTheJointTermAndEncoder) {
   EXPECT_GT(actuator.last().norm(), 0.0f);
   EXPECT_EQ(test::allocation_count() - before, 0u);
 }
+
+// The controller's storage grows with K and with T but has no K x T term:
+// the noise is regenerated from its streams instead of stored (8.4 MB at
+// 2000 x 175 as a float tensor). A K x T member would make the mixed
+// difference below c K T for some c > 0; the block padding of K (16 lanes)
+// is linear in the rounded K, so K multiples of 16 keep it exact.
+template <int K, int T>
+constexpr std::size_t controller_bytes() {
+  return sizeof(mppi::MppiController<mppi::IbvsModel, K, T, 1>);
+}
+TEST(Footprint, ControllerStorageHasNoSamplesTimesHorizonTerm) {
+  constexpr std::size_t big = controller_bytes<2000, 175>() + controller_bytes<64, 56>();
+  constexpr std::size_t mixed = controller_bytes<2000, 56>() + controller_bytes<64, 175>();
+  EXPECT_EQ(big, mixed);
+  constexpr std::size_t big2 = controller_bytes<4000, 250>() + controller_bytes<112, 50>();
+  constexpr std::size_t mixed2 = controller_bytes<4000, 50>() + controller_bytes<112, 250>();
+  EXPECT_EQ(big2, mixed2);
+  // And it is small beside the tensor it avoids (K T 6 floats).
+  constexpr std::size_t paper_size = controller_bytes<2000, 175>();
+  EXPECT_LT(paper_size, std::size_t{2000} * 175 * 6 * sizeof(float) / 50);
+}
