@@ -5,9 +5,10 @@
 //       trajectories, image border, desired points), -camera3d.svg (camera
 //       position in the object frame, axonometric view), -velocity.svg (the six
 //       commanded components), -error.svg (the convergence metric, log scale)
-//   mppi_vs_plot histogram OUT_PREFIX FILE.jsonl...
+//   mppi_vs_plot histogram OUT_PREFIX [--by-test | --by-file] FILE.jsonl...
 //       from campaign records: OUT_PREFIX-SCHEME.svg, the convergence-time
-//       histogram of each scheme's successful episodes (2 s bins)
+//       histogram of each scheme's successful episodes (2 s bins); per test
+//       and scheme, or per file and scheme (the trials of one test)
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
@@ -130,7 +131,8 @@ bool camera_plot(const Table& t, const std::string& out) {
   add_object_frame(c);
   if (!path.points.empty()) {
     const auto [x, y] = path.points.front();
-    c.add(Series{"start", "#d62728", {{x, y}, {x + 0.01, y}}, false});
+    // Orange: red is the x_o axis's colour (kColors[1]).
+    c.add(Series{"start", "#ff7f0e", {{x, y}, {x + 0.01, y}}, false});
   }
   return write_file(out, c.svg(720, 560));
 }
@@ -196,18 +198,31 @@ bool error_plot(const Table& t, const std::string& out) {
   return write_file(out, c.svg());
 }
 
-// One histogram per scheme, or per test and scheme (by_test: "test05-mppi-ibvs").
-int histograms(const std::string& prefix, const std::vector<std::string>& inputs, bool by_test) {
-  std::vector<EpisodeRecord> records;
-  std::string err;
-  if (!read_records(inputs, records, err)) return std::fprintf(stderr, "mppi_vs_plot: %s\n", err.c_str()), 1;
+// One histogram per scheme, or per test and scheme (by_test: "test05-mppi-ibvs"),
+// or per input file and scheme (by_file: "test01-seed2-mppi-ibvs", the file's
+// name without its directory and .jsonl; the trials of one test).
+int histograms(const std::string& prefix, const std::vector<std::string>& inputs, bool by_test, bool by_file) {
   std::map<std::string, std::vector<double>> times;
-  for (const EpisodeRecord& r : records)
-    if (r.success && r.convergence_time_s) {
-      char test[16];
-      std::snprintf(test, sizeof test, "test%02d", r.key.test);
-      times[by_test ? test + std::string(" ") + r.scheme : r.scheme].push_back(*r.convergence_time_s);
-    }
+  // The files read together (a repeated test and pose counts once), or one by one.
+  std::vector<std::vector<std::string>> groups;
+  if (by_file)
+    for (const std::string& input : inputs) groups.push_back({input});
+  else
+    groups.push_back(inputs);
+  for (const std::vector<std::string>& group_files : groups) {
+    std::vector<EpisodeRecord> records;
+    std::string err;
+    if (!read_records(group_files, records, err)) return std::fprintf(stderr, "mppi_vs_plot: %s\n", err.c_str()), 1;
+    std::string stem = group_files.front().substr(group_files.front().find_last_of('/') + 1);
+    if (stem.size() > 6 && stem.compare(stem.size() - 6, 6, ".jsonl") == 0) stem.resize(stem.size() - 6);
+    for (const EpisodeRecord& r : records)
+      if (r.success && r.convergence_time_s) {
+        char test[16];
+        std::snprintf(test, sizeof test, "test%02d", r.key.test);
+        const std::string group = by_file ? stem + " " : (by_test ? test + std::string(" ") : std::string());
+        times[group + r.scheme].push_back(*r.convergence_time_s);
+      }
+  }
   int color = 0;
   for (const auto& [scheme, ts] : times) {
     const double bin = 2.0;
@@ -260,12 +275,13 @@ int plot_main(int argc, char** argv) {
   const char* usage =
       "Usage: mppi_vs_plot task TRAJ.csv OUT_PREFIX [pc2]\n"
       "       mppi_vs_plot overlay OUT_PREFIX [--pc2] LABEL=TRAJ.csv...\n"
-      "       mppi_vs_plot histogram OUT_PREFIX [--by-test] FILE.jsonl...\n"
+      "       mppi_vs_plot histogram OUT_PREFIX [--by-test | --by-file] FILE.jsonl...\n"
       "task: image-point trajectories (with the image border and the desired points), the camera's 3D\n"
       "trajectory, the six velocity components and the camera pose (joint-limit stops shaded) and the\n"
       "feature error, from mppi_vs_sim --trajectory.\n"
       "overlay: the image trajectories and camera paths of several runs of one task, one colour each.\n"
-      "histogram: the convergence-time histogram of each scheme's (or test's) successful campaign episodes.\n";
+      "histogram: the convergence-time histogram of each scheme's (or test's, or file's) successful campaign\n"
+      "episodes.\n";
   CLI::App app;
   app.require_subcommand(1);
   std::string traj, prefix, desired;
@@ -280,8 +296,9 @@ int plot_main(int argc, char** argv) {
   over->add_flag("--pc2", pc2);
   over->add_option("runs", files)->required();
   CLI::App* histogram = app.add_subcommand("histogram");
-  bool by_test = false;
-  histogram->add_flag("--by-test", by_test);
+  bool by_test = false, by_file = false;
+  CLI::Option* by_test_flag = histogram->add_flag("--by-test", by_test);
+  histogram->add_flag("--by-file", by_file)->excludes(by_test_flag);
   histogram->add_option("prefix", prefix)->required();
   histogram->add_option("files", files)->required();
   try {
@@ -290,7 +307,7 @@ int plot_main(int argc, char** argv) {
     std::fputs(usage, e.get_exit_code() == 0 ? stdout : stderr);
     return e.get_exit_code() == 0 ? 0 : 2;
   }
-  if (histogram->parsed()) return histograms(prefix, files, by_test);
+  if (histogram->parsed()) return histograms(prefix, files, by_test, by_file);
   if (over->parsed()) return overlay(prefix, files, pc2);
   return task_plots(traj, prefix, desired == "pc2");
 }

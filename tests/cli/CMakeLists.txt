@@ -124,6 +124,13 @@ set(plot $<TARGET_FILE:mppi_vs_plot>)
 add_test(NAME cli.plot_task_and_overlay COMMAND sh -c
   "d=$2; mkdir -p $d && \"$0\" --scheme c-ibvs --duration 1 --init 0.44 -0.23 -1.35 10.95 -20.48 -50.15 --trajectory $d/a.csv >/dev/null && \"$0\" --scheme c-ibvs --duration 1 --depth-offset 1 --init 0.44 -0.23 -1.35 10.95 -20.48 -50.15 --trajectory $d/b.csv >/dev/null && \"$1\" task $d/a.csv $d/t && for f in image camera3d velocity pose error; do test -s $d/t-$f.svg || exit 1; done && \"$1\" overlay $d/o \"run A=$d/a.csv\" \"run B=$d/b.csv\" && test $(grep -c '>run A<' $d/o-image.svg) -eq 1 && test $(grep -c '>run B<' $d/o-camera3d.svg) -eq 1 && test $(grep -c '<polyline' $d/o-image.svg) -eq 12"
   ${sim} ${plot} ${CMAKE_CURRENT_BINARY_DIR}/plot)
+# histogram --by-file: one histogram per file (the trials of one test, run with
+# different --extra flags, which one report refuses to mix), named by the file
+# and counting only its successful episodes.
+set(trials ${CMAKE_CURRENT_SOURCE_DIR}/data/trial-seed2.jsonl ${CMAKE_CURRENT_SOURCE_DIR}/data/trial-seed3.jsonl)
+add_test(NAME cli.plot_histogram_by_file COMMAND sh -c
+  "d=$1; shift; mkdir -p $d && \"$0\" histogram --by-file $d/h \"$@\" && grep -q '(2 successful episodes)' $d/h-trial-seed2-mppi-ibvs.svg && grep -q '(1 successful episodes)' $d/h-trial-seed3-mppi-ibvs.svg && ! \"$0\" histogram $d/all \"$@\" 2>/dev/null && ! \"$0\" histogram --by-file --by-test $d/x \"$@\" 2>/dev/null"
+  ${plot} ${CMAKE_CURRENT_BINARY_DIR}/histogram ${trials})
 # The campaign checks the task flags as mppi_vs_sim does, --extra included;
 # --extra refuses what would not round-trip through the JSON lines.
 cli_bad(${campaign} campaign_extra_depth_offset_on_pbvs "--depth-offset applies to the estimated depths" --extra
