@@ -177,6 +177,14 @@ class MppiCore {
     for (int l = 0; l < kLanes; ++l) total[l] = 0.0f;
     alignas(64) float v[6][kLanes];
     alignas(64) float cc[2][kLanes];  // the control costs of steps t - 1 and t, at (t - 1) & 1 and t & 1
+    // split's sums in locals, copied back at the end: through split, GCC
+    // multiplied lane by lane and repacked (a store could alias its inputs).
+    alignas(64) float state_sum[kLanes], control_sum[kLanes];
+    if constexpr (kSplit)
+      for (int l = 0; l < kLanes; ++l) {
+        state_sum[l] = split->state[l];
+        control_sum[l] = split->control[l];
+      }
     // Pass t evaluates the cost at x_t (t >= 1), then steps out of it (t < T):
     // one call site each, so that the inlined model code is not duplicated.
     for (int t = 0; t <= T; ++t) {
@@ -196,17 +204,24 @@ class MppiCore {
         if (has_step) model_.template step<kLanes>(x, v, params_.dt);
       }
       if (!has_cost) continue;
+      const float dt = params_.dt;
+      const float(&c_prev)[kLanes] = cc[(t - 1) & 1];
       for (int l = 0; l < kLanes; ++l) {
-        const float c = params_.dt * (q[l] + cc[(t - 1) & 1][l]);
+        const float c = dt * (q[l] + c_prev[l]);
         total[l] += c;
         if (per_step) per_step[t - 1][l] = c;
       }
       if constexpr (kSplit)
         for (int l = 0; l < kLanes; ++l) {
-          split->state[l] += params_.dt * q[l];
-          split->control[l] += params_.dt * cc[(t - 1) & 1][l];
+          state_sum[l] += dt * q[l];
+          control_sum[l] += dt * c_prev[l];
         }
     }
+    if constexpr (kSplit)
+      for (int l = 0; l < kLanes; ++l) {
+        split->state[l] = state_sum[l];
+        split->control[l] = control_sum[l];
+      }
   }
 
   void rollout_block(const StateVector& x0, int b, int w) {

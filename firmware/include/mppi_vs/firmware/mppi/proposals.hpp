@@ -136,10 +136,19 @@ struct BlockSplit {
                                            const float (&r)[6], const float (&du)[6][L]) {
     for (int o = 0; o < kMaxGroups; ++o) {
       if (o == i || layout.alpha[o] <= 0.0f) continue;
+      float rd[6];
       for (int j = 0; j < 6; ++j) {
-        const float d = means[i][j] - means[o][j], rd = r[j] * d;
-        square[o] += rd * d;
-        for (int l = 0; l < L; ++l) cross[o][l] += rd * du[j][l];
+        const float d = means[i][j] - means[o][j];
+        rd[j] = r[j] * d;
+        square[o] += rd[j] * d;
+      }
+      // The lanes outside, each lane's sum over j in order (the same bits as
+      // adding component by component): with the components outside, GCC
+      // vectorized across them and transposed du with shuffles.
+      for (int l = 0; l < L; ++l) {
+        float c = cross[o][l];
+        for (int j = 0; j < 6; ++j) c += rd[j] * du[j][l];
+        cross[o][l] = c;
       }
     }
   }

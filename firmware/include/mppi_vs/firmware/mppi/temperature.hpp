@@ -35,26 +35,36 @@ struct TemperatureChoice {
 /// is within a factor 1 + 3e-5 of the root (2^(log2(1e10) / 2^20)).
 inline constexpr int kTemperatureBisections = 20;
 
+// The bisection evaluates the ESS about 22 times per control step over all K
+// samples. Each pass computes per sample first, in loops the compiler runs
+// across SIMD lanes, and only then reduces in sample order: written as one
+// loop, the in-order sums kept the exponentials scalar too (a third of a
+// default-profile step's scalar instructions). The same operations in the
+// same order, so the same bits.
+
 /// z_k = S_k / lambda + C_k and its minimum; +inf (or NaN) costs give +inf.
 template <int K>
 float tempered_exponents(const float (&state)[K], const float (&control)[K], float lambda, float (&z)[K]) {
   const float inv_lambda = 1.0f / lambda;
+  for (int k = 0; k < K; ++k) z[k] = finite_or_inf(state[k] * inv_lambda + control[k]);
   float z_min = std::numeric_limits<float>::infinity();
-  for (int k = 0; k < K; ++k) {
-    z[k] = finite_or_inf(state[k] * inv_lambda + control[k]);
-    z_min = z[k] < z_min ? z[k] : z_min;
-  }
+  for (int k = 0; k < K; ++k) z_min = z[k] < z_min ? z[k] : z_min;
   return z_min;
 }
 
-/// ESS of w_k = exp(-(z_k - z_min)), in sample order (deterministic).
+/// ESS of w_k = exp(-(z_k - z_min)), summed in sample order (deterministic).
 template <int K>
 float tempered_ess(const float (&z)[K], float z_min) {
+  constexpr int kChunk = 64;  // weights computed side by side, then summed in order
   float sum = 0.0f, sum_sq = 0.0f;
-  for (int k = 0; k < K; ++k) {
-    const float wk = weight_exp(-(z[k] - z_min));
-    sum += wk;
-    sum_sq += wk * wk;
+  for (int k0 = 0; k0 < K; k0 += kChunk) {
+    const int n = K - k0 < kChunk ? K - k0 : kChunk;
+    alignas(64) float w[kChunk];
+    for (int i = 0; i < n; ++i) w[i] = weight_exp(-(z[k0 + i] - z_min));
+    for (int i = 0; i < n; ++i) {
+      sum += w[i];
+      sum_sq += w[i] * w[i];
+    }
   }
   return sum * sum / sum_sq;
 }
