@@ -12,15 +12,17 @@
 namespace mppi_vs::mppi {
 
 // e^x for the weights, x = -(S - S_min) / lambda <= 0 (or -inf, or NaN):
-// branch-free so the weight loops vectorize (selections as masks: GCC kept
-// the ternaries as control flow and left the loops scalar); below -87 (and
-// for NaN) the weight is 0. Cody-Waite reduction and a degree-7 Taylor
-// polynomial, ~1 ulp.
+// below -87 (and for NaN) the weight is 0. Cody-Waite reduction and a
+// degree-7 Taylor polynomial, ~1 ulp. Branch-free where loops run in SIMD
+// lanes (the selections as masks: GCC kept ternaries as control flow and left
+// the loops scalar); on Cortex-M the ternaries, which the scalar core runs
+// cheaper (lane_math.hpp's Form). The same bits either way.
 inline float weight_exp(float x) {
-  using lanes::mask;
-  using lanes::select;
-  const std::uint32_t zero = mask(!(x >= -87.0f));
-  const float xc = select(zero, -87.0f, select(mask(x > 0.0f), 0.0f, x));
+  constexpr bool kMasks = lanes::kTargetForm == lanes::Form::kBranchFree;
+  const bool zero = !(x >= -87.0f);
+  const std::uint32_t zero_mask = lanes::mask(zero);
+  const float xc = kMasks ? lanes::select(zero_mask, -87.0f, lanes::select(lanes::mask(x > 0.0f), 0.0f, x))
+                          : (zero ? -87.0f : (x > 0.0f ? 0.0f : x));
   const int k = static_cast<int>(xc * 1.44269504088896341f - 0.5f);  // nearest, xc <= 0
   const float kf = static_cast<float>(k);
   const float r = (xc - kf * 0.693145751953125f) - kf * 1.428606765330187045e-06f;
@@ -35,7 +37,7 @@ inline float weight_exp(float x) {
   const std::uint32_t bits = static_cast<std::uint32_t>(k + 127) << 23;  // 2^k, k in [-126, 0]
   float scale;
   std::memcpy(&scale, &bits, sizeof scale);
-  return select(zero, 0.0f, p * scale);
+  return kMasks ? lanes::select(zero_mask, 0.0f, p * scale) : (zero ? 0.0f : p * scale);
 }
 
 /// A cost as it enters the weights: NaN and infinities become +inf (weight 0).
