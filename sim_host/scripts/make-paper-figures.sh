@@ -2,7 +2,8 @@
 # The paper's figures and Table III, made by the simulator (results/figures/,
 # results/table-iii.md). Each MPPI figure is made with both profiles.
 #   bash sim_host/scripts/make-paper-figures.sh [PART...]
-# PART: table3 depth task45 retreat pc2 faults schemes histograms (default: all).
+# PART: task113 table3 table3poses trials depth task45 retreat pc2 faults schemes histograms
+# (default: all but the two long campaign runs, table3poses and trials).
 # Run from the repository root after the host-release build; about 30 min on
 # two cores. Trajectories (CSV) go to $WORK (default /tmp/mppi_vs_figures);
 # with REUSE=1 a run whose trajectory and summary are there is not run again
@@ -19,7 +20,8 @@ t45="--init 0.115 -0.197 -1.311 1.67 -19.58 -109.34"
 t15="--init 0.74 0.29 -1.13 38.69 -11.09 -95.65"
 t12="--init -0.397 0.001 -0.811 2.59 26.59 60.83"
 t100="--init 0.024 0.038 -0.696 2.95 7.45 -133.56"
-parts=${*:-table3 depth task45 retreat pc2 faults schemes histograms}
+campaign=${MPPI_VS_CAMPAIGN:-$bin/mppi_vs_campaign}
+parts=${*:-task113 table3 depth task45 retreat pc2 faults schemes histograms}
 
 # run NAME FLAGS...: one task, its trajectory and summary under $work.
 run() {
@@ -61,6 +63,65 @@ table3() {  # Table III: MPPI-PBVS eq. 18 on task #15, points that leave the ima
       row+=" $n | $([ "$s" = true ] && echo converged || echo "did not converge") |"
     done
     echo "$row" >> "$f"
+  done
+  table3_poses_section >> "$f"
+}
+
+task113() {  # Fig. "MPPI-IBVS and C-IBVS for task #113": Test 1's conditions, both profiles, 90 s
+  run t113-mppi-ibvs-paper --scheme mppi-ibvs --profile paper $t113 --duration 90 > /dev/null
+  cp "$work/t113-mppi-ibvs-paper.json" "$out/task113-mppi-ibvs.json"
+  $plot task "$work/t113-mppi-ibvs-paper.csv" "$out/task113-mppi-ibvs"
+  run t113-mppi-ibvs-default --scheme mppi-ibvs $t113 --duration 90 > /dev/null
+  $plot task "$work/t113-mppi-ibvs-default.csv" "$out/task113-mppi-ibvs-default"
+  run t113-c-ibvs --scheme c-ibvs $t113 --duration 60 > /dev/null
+  cp "$work/t113-c-ibvs.json" "$out/task113-c-ibvs.json"
+  $plot task "$work/t113-c-ibvs.csv" "$out/task113-c-ibvs"
+}
+
+table3poses() {  # Table III over the 120 poses: eq. 18 at w2 = 1 and 10 (about 1 h on two cores, resumable)
+  local dir=results/table-iii
+  mkdir -p "$dir"
+  "$campaign" --tests-file sim_host/data/campaign/tests-table-iii.csv --jobs 2 --quiet --out "$dir/paper.jsonl"
+  "$campaign" --tests-file sim_host/data/campaign/tests-table-iii.csv --jobs 2 --quiet --out "$dir/default.jsonl" \
+    --extra "--profile default"
+  table3  # rewrites results/table-iii.md with these rows
+}
+
+# poses_row FILE TEST LABEL: one Markdown row of P_out and N_success over a run's 120 poses.
+poses_row() {
+  local n p s
+  n=$(grep -c "\"test\":$2," "$1")
+  p=$(grep "\"test\":$2," "$1" | grep -c '"p_out":true' || true)
+  s=$(grep "\"test\":$2," "$1" | grep -c '"success":true' || true)
+  echo "| $3 | $p of $n | $s of $n |"
+}
+
+# The over-the-poses section of results/table-iii.md, from table3poses' files (when present).
+table3_poses_section() {
+  local dir=results/table-iii
+  [ -f "$dir/paper.jsonl" ] || return 0
+  echo
+  echo "## Over the campaign's 120 poses (an extension)"
+  echo
+  echo "Made by \`bash sim_host/scripts/make-paper-figures.sh table3poses\`: the rows of"
+  echo "\`sim_host/data/campaign/tests-table-iii.csv\` (30 s episodes, the campaign's rule: an episode"
+  echo "that loses a point ends and counts in P_out), JSON lines in \`results/table-iii/\`. w2 = 150 is"
+  echo "Table I's value: the campaign's Test 28 (90 s episodes; P_out within 90 s bounds P_out within 30 s)."
+  echo
+  echo "| run | P_out (poses where a point left the image) | N_success (converged and met R_LM within the episode) |"
+  echo "|---|---|---|"
+  poses_row "$dir/paper.jsonl" 31 "w2 = 1, paper profile, 30 s"
+  poses_row "$dir/paper.jsonl" 32 "w2 = 10, paper profile, 30 s"
+  poses_row results/campaign/test28.jsonl 28 "w2 = 150, paper profile, 90 s (Test 28)"
+  [ -f "$dir/default.jsonl" ] || return 0
+  poses_row "$dir/default.jsonl" 31 "w2 = 1, default profile, 30 s"
+  poses_row "$dir/default.jsonl" 32 "w2 = 10, default profile, 30 s"
+}
+
+trials() {  # histogram (a): Test 1 with two more seeds over the 120 poses (about 1.5 h on two cores, resumable)
+  mkdir -p results/campaign-trials
+  for seed in 2 3; do
+    "$campaign" --tests 1 --jobs 2 --quiet --extra "--seed $seed" --out "results/campaign-trials/test01-seed$seed.jsonl"
   done
 }
 
@@ -153,6 +214,12 @@ histograms() {  # convergence times from the committed campaign files
   $plot histogram "$out/convergence" results/campaign/test*.jsonl
   $plot histogram --by-test "$out/convergence-case" results/campaign/test0[1-4].jsonl
   $plot histogram "$out/convergence-default" results/campaign-default/test*.jsonl
+  # (a) three trials of Test 1: the campaign's seed and the two of the trials part.
+  if [ -f results/campaign-trials/test01-seed3.jsonl ]; then
+    cp results/campaign/test01.jsonl "$work/test01-seed1.jsonl"
+    $plot histogram --by-file "$out/convergence-trial" "$work/test01-seed1.jsonl" \
+      results/campaign-trials/test01-seed2.jsonl results/campaign-trials/test01-seed3.jsonl
+  fi
 }
 
 for part in $parts; do

@@ -116,8 +116,10 @@ void add_object_frame(SvgChart& c) {
   const Axonometric view;
   const char* names[] = {"x_o (0.5 m)", "y_o (0.5 m)", "-z_o (0.5 m)"};
   const double axes[3][3] = {{0.5, 0, 0}, {0, 0.5, 0}, {0, 0, -0.5}};
+  // Greys, dashed: the curves' colours stay the runs' own (an overlay's runs use kColors).
+  const char* shades[] = {"#333", "#777", "#aaa"};
   for (int a = 0; a < 3; ++a)
-    c.add(Series{names[a], kColors[a + 1], {{0, 0}, view(axes[a][0], axes[a][1], axes[a][2])}, true});
+    c.add(Series{names[a], shades[a], {{0, 0}, view(axes[a][0], axes[a][1], axes[a][2])}, true});
   Series square{"object", "#000", {}, false};
   for (const auto& p : {std::pair{-0.1, -0.1}, {0.1, -0.1}, {0.1, 0.1}, {-0.1, 0.1}, {-0.1, -0.1}})
     square.points.push_back(view(p.first, p.second, 0.0));
@@ -131,8 +133,7 @@ bool camera_plot(const Table& t, const std::string& out) {
   add_object_frame(c);
   if (!path.points.empty()) {
     const auto [x, y] = path.points.front();
-    // Orange: red is the x_o axis's colour (kColors[1]).
-    c.add(Series{"start", "#ff7f0e", {{x, y}, {x + 0.01, y}}, false});
+    c.add(Series{"start", "#d62728", {{x, y}, {x + 0.01, y}}, false});
   }
   return write_file(out, c.svg(720, 560));
 }

@@ -37,6 +37,14 @@ std::string escape(const std::string& s) {
   return out;
 }
 
+// Logarithmic axes: 1eN at whole decades, the value itself between them
+// (a span under a decade has ticks at 0.05 or 0.1 of one: "562", not "1e2.75").
+std::string log_tick_label(double t) {
+  const double n = std::round(t);
+  if (std::abs(t - n) < 1e-9) return "1e" + tick_label(n);
+  return tick_label(std::pow(10.0, t));
+}
+
 // A "nice" tick step for a span (1, 2 or 5 x 10^n), about 6 ticks.
 double tick_step(double span) {
   const double raw = span / 6.0;
@@ -107,7 +115,7 @@ std::string SvgChart::svg(int width, int height) const {
     const double py = log_y_ ? Y(std::pow(10.0, t)) : Y(t);
     s += "<line x1=\"" + f2(L) + "\" y1=\"" + f2(py) + "\" x2=\"" + f2(L + w) + "\" y2=\"" + f2(py) +
          "\" stroke=\"#eee\"/><text x=\"" + f2(L - 6) + "\" y=\"" + f2(py + 4) + "\" text-anchor=\"end\">" +
-         (log_y_ ? "1e" + tick_label(t) : tick_label(t)) + "</text>\n";
+         (log_y_ ? log_tick_label(t) : tick_label(t)) + "</text>\n";
   }
   s += "<text x=\"" + f2(L + w / 2) + "\" y=\"" + f2(height - 10.0) + "\" text-anchor=\"middle\">" + escape(x_label_) +
        "</text>\n";
