@@ -82,16 +82,16 @@ mppi::PbvsModel<mppi::PbvsVisibility::kEq18> make_model() {
   return make_pbvs<mppi::PbvsVisibility::kEq18>();
 }
 
+// Times control steps of a K x T controller of the model with params on
+// `threads` workers; items = sample-steps.
 template <class Model, int K, int T>
-void BM_MppiStep(benchmark::State& state) {
+void time_steps(benchmark::State& state, const mppi::MppiParams& params, const Model& model, int threads) {
   using Controller = mppi::MppiController<Model, K, T, 2>;
   auto c = std::make_unique<Controller>();
-  mppi::MppiParams p;
-  p.lambda = static_cast<float>(Model::kPaperLambda);
-  if (c->configure(p, make_model<Model>(), kCam) != Status::kOk) state.SkipWithError("configure");
+  if (c->configure(params, model, kCam) != Status::kOk) state.SkipWithError("configure");
   const auto f = task113_frame();
   c->reset(f);
-  platform::ThreadPool pool(static_cast<int>(state.range(0)));
+  platform::ThreadPool pool(threads);
   Vec6<float> v;
   for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop idiom
     benchmark::DoNotOptimize(c->step(f, v, pool));
@@ -101,42 +101,27 @@ void BM_MppiStep(benchmark::State& state) {
   state.counters["sizeof_controller_bytes"] = static_cast<double>(sizeof(Controller));
 }
 
+template <class Model, int K, int T>
+void BM_MppiStep(benchmark::State& state) {
+  mppi::MppiParams p;
+  p.lambda = static_cast<float>(Model::kPaperLambda);
+  time_steps<Model, K, T>(state, p, make_model<Model>(), static_cast<int>(state.range(0)));
+}
+
 // MPPI-IBVS at the paper's size, one thread, for each L_hat case (the argument).
 // CASE #2 and #3 read L(s*, Z*) in the lane loop; this guards their vectorization.
 void BM_MppiIbvsCase(benchmark::State& state) {
-  using Controller = mppi::MppiController<mppi::IbvsModel, 2000, 175, 2>;
-  auto c = std::make_unique<Controller>();
   mppi::IbvsModel m = make_model<mppi::IbvsModel>();
   m.l_case = static_cast<InteractionCase>(state.range(0));
-  if (c->configure(mppi::MppiParams{}, m, kCam) != Status::kOk) state.SkipWithError("configure");
-  const auto f = task113_frame();
-  c->reset(f);
-  platform::ThreadPool pool(1);
-  Vec6<float> v;
-  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop idiom
-    benchmark::DoNotOptimize(c->step(f, v, pool));
-    benchmark::DoNotOptimize(v.data());
-  }
-  state.SetItemsProcessed(state.iterations() * 2000 * 175);
+  time_steps<mppi::IbvsModel, 2000, 175>(state, mppi::MppiParams{}, m, 1);
 }
 
 // MPPI-IBVS CASE #0 at the paper's size under the paper's profile (Table I's
 // sampler: no antithetic pairs, no noise-free sample, no groups, a fixed
 // temperature): the step bench/peers/numpy_mppi_ibvs.py writes in numpy.
 void BM_MppiIbvsPaperProfile(benchmark::State& state) {
-  using Controller = mppi::MppiController<mppi::IbvsModel, 2000, 175, 2>;
-  auto c = std::make_unique<Controller>();
-  if (c->configure(mppi::paper_params(), make_model<mppi::IbvsModel>(), kCam) != Status::kOk)
-    state.SkipWithError("configure");
-  const auto f = task113_frame();
-  c->reset(f);
-  platform::ThreadPool pool(static_cast<int>(state.range(0)));
-  Vec6<float> v;
-  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop idiom
-    benchmark::DoNotOptimize(c->step(f, v, pool));
-    benchmark::DoNotOptimize(v.data());
-  }
-  state.SetItemsProcessed(state.iterations() * 2000 * 175);
+  time_steps<mppi::IbvsModel, 2000, 175>(state, mppi::paper_params(), make_model<mppi::IbvsModel>(),
+                                         static_cast<int>(state.range(0)));
 }
 
 void BM_GaussianLanes(benchmark::State& state) {

@@ -62,12 +62,7 @@ struct TableLanes {
     alignas(64) std::uint32_t w[2 * P][N];
     for (int l = 0; l < N; ++l)
       for (int p = 0; p < P; ++p) {
-        std::uint64_t x = s0[l];
-        const std::uint64_t y = s1[l];
-        s0[l] = y;
-        x ^= x << 23;
-        s1[l] = x ^ y ^ (x >> 17) ^ (y >> 26);
-        const std::uint64_t r = s1[l] + y;
+        const std::uint64_t r = mppi_vs::xorshift128plus_next(s0[l], s1[l]);
         w[2 * p][l] = static_cast<std::uint32_t>(r >> 32);
         w[2 * p + 1][l] = static_cast<std::uint32_t>(r);
       }

@@ -52,29 +52,32 @@ TEST(Scenario, JointTermConfigurationMatchesHostHash) {
   EXPECT_NE(h, kTask113HashEmbedded);
 }
 
+// The board's configuration (the default profile with the joint-limit term)
+// replayed on Controller: the hash, and the status of the replay.
+template <class Controller>
+scenario::ReplayResult default_profile_replay() {
+  auto c = std::make_unique<Controller>();
+  EXPECT_EQ(scenario::configure_ibvs_default(*c, kTask113Target), Status::kOk);
+  const afma6::Joints<double> q = scenario::joint_term_reading();
+  return scenario::replay(
+      *c, kTask113, kTask113Steps, [] { return std::uint64_t{0}; }, &q);
+}
+
 // The board's configuration: the default profile (adaptive temperature,
 // C-IBVS ancillary proposal, antithetic pairs, noise-free samples) with the
 // joint-limit term, at the board's size.
 TEST(Scenario, DefaultConfigurationMatchesHostHash) {
-  auto c = std::make_unique<scenario::BoardController>();
-  ASSERT_EQ(scenario::configure_ibvs_default(*c, kTask113Target), Status::kOk);
-  const afma6::Joints<double> q = scenario::joint_term_reading();
-  const scenario::ReplayResult r = scenario::replay(
-      *c, kTask113, kTask113Steps, [] { return std::uint64_t{0}; }, &q);
+  const scenario::ReplayResult r = default_profile_replay<scenario::BoardController>();
   std::printf("hash default=%016" PRIx64 "\n", r.hash);
   EXPECT_EQ(r.status, Status::kOk);
   EXPECT_EQ(r.hash, kTask113HashDefault);
   EXPECT_NE(r.hash, kTask113HashJointTerm);
 }
 
-// The board's configuration at the paper's K = 100, T = 175 (a partial last
-// block of lanes): its own bits, not the 64 x 56 run's.
+// The same at the paper's K = 100, T = 175 (a partial last block of lanes):
+// its own bits, not the 64 x 56 run's.
 TEST(Scenario, K100ConfigurationMatchesHostHash) {
-  auto c = std::make_unique<scenario::K100Controller>();
-  ASSERT_EQ(scenario::configure_ibvs_default(*c, kTask113Target), Status::kOk);
-  const afma6::Joints<double> q = scenario::joint_term_reading();
-  const scenario::ReplayResult r = scenario::replay(
-      *c, kTask113, kTask113Steps, [] { return std::uint64_t{0}; }, &q);
+  const scenario::ReplayResult r = default_profile_replay<scenario::K100Controller>();
   std::printf("hash k100=%016" PRIx64 "\n", r.hash);
   EXPECT_EQ(r.status, Status::kOk);
   EXPECT_EQ(r.hash, kTask113HashK100);

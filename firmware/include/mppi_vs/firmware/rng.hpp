@@ -14,6 +14,17 @@ inline std::uint64_t splitmix64(std::uint64_t& state) {
   return z ^ (z >> 31);
 }
 
+/// One xorshift128+ step of the state (s0, s1): the next 64-bit output.
+/// GaussianLanes runs one per lane; Xorshift128Plus wraps one.
+inline std::uint64_t xorshift128plus_next(std::uint64_t& s0, std::uint64_t& s1) {
+  std::uint64_t x = s0;
+  const std::uint64_t y = s1;
+  s0 = y;
+  x ^= x << 23;
+  s1 = x ^ y ^ (x >> 17) ^ (y >> 26);
+  return s1 + y;
+}
+
 /// xorshift128+; never all-zero state when seeded through splitmix64.
 class Xorshift128Plus {
  public:
@@ -25,14 +36,7 @@ class Xorshift128Plus {
     if ((s0_ | s1_) == 0) s1_ = 1;
   }
 
-  std::uint64_t next() {
-    std::uint64_t x = s0_;
-    const std::uint64_t y = s1_;
-    s0_ = y;
-    x ^= x << 23;
-    s1_ = x ^ y ^ (x >> 17) ^ (y >> 26);
-    return s1_ + y;
-  }
+  std::uint64_t next() { return xorshift128plus_next(s0_, s1_); }
 
   /// Uniform in [0, 1) with 53 random bits.
   double uniform_double() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }

@@ -113,12 +113,7 @@ struct GaussianLanes {
     static_assert(N >= 1 && N <= L && P >= 1, "GaussianLanes: N lanes out of range");
     for (int l = 0; l < N; ++l)
       for (int p = 0; p < P; ++p) {
-        std::uint64_t x = s0[l];
-        const std::uint64_t y = s1[l];
-        s0[l] = y;
-        x ^= x << 23;
-        s1[l] = x ^ y ^ (x >> 17) ^ (y >> 26);
-        const std::uint64_t r = s1[l] + y;
+        const std::uint64_t r = xorshift128plus_next(s0[l], s1[l]);
         // u1 in (0, 1] from the top 24 bits, the angle from the next 24.
         const float u1 = static_cast<float>(static_cast<std::uint32_t>(r >> 40) + 1u) * 0x1.0p-24f;
         const float radius = dmath::sqrt(-2.0f * detail::log_unit(u1));
