@@ -204,6 +204,7 @@ bool error_plot(const Table& t, const std::string& out) {
 // name without its directory and .jsonl; the trials of one test).
 int histograms(const std::string& prefix, const std::vector<std::string>& inputs, bool by_test, bool by_file) {
   std::map<std::string, std::vector<double>> times;
+  std::map<std::string, std::string> extra;  // the --extra flags of each histogram's episodes, for its title
   // The files read together (a repeated test and pose counts once), or one by one.
   std::vector<std::vector<std::string>> groups;
   if (by_file)
@@ -222,6 +223,7 @@ int histograms(const std::string& prefix, const std::vector<std::string>& inputs
         std::snprintf(test, sizeof test, "test%02d", r.key.test);
         const std::string group = by_file ? stem + " " : (by_test ? test + std::string(" ") : std::string());
         times[group + r.scheme].push_back(*r.convergence_time_s);
+        extra.emplace(group + r.scheme, r.extra);
       }
   }
   int color = 0;
@@ -229,8 +231,11 @@ int histograms(const std::string& prefix, const std::vector<std::string>& inputs
     const double bin = 2.0;
     std::map<int, int> counts;
     for (double x : ts) ++counts[static_cast<int>(x / bin)];
-    SvgChart c("Convergence time, " + scheme + " (" + std::to_string(ts.size()) + " successful episodes)",
+    const std::string& flags = extra[scheme];
+    SvgChart c("Convergence time, " + scheme + (flags.empty() ? "" : ", " + flags) + " (" + std::to_string(ts.size()) +
+                   " successful episodes)",
                "convergence time [s]", "episodes");
+    c.integer_y();
     for (const auto& [b, n] : counts) c.add_bar(b * bin, (b + 1) * bin, n, kColors[color % 6]);
     ++color;
     std::string path = prefix;

@@ -101,7 +101,7 @@ std::string SvgChart::svg(int width, int height) const {
   s += "<text x=\"" + f2(L) + "\" y=\"22\" font-size=\"15\">" + escape(title_) + "</text>\n";
   s += "<rect x=\"" + f2(L) + "\" y=\"" + f2(T) + "\" width=\"" + f2(w) + "\" height=\"" + f2(h) +
        "\" fill=\"none\" stroke=\"#444\"/>\n";
-  const double sx = tick_step(x1 - x0), sy = tick_step(y1 - y0);
+  const double sx = tick_step(x1 - x0), sy = integer_y_ ? std::max(1.0, tick_step(y1 - y0)) : tick_step(y1 - y0);
   // Ticks by integer index (a float loop counter would accumulate rounding).
   const long nx0 = std::lround(std::ceil(x0 / sx)), ny0 = std::lround(std::ceil(y0 / sy));
   for (long n = nx0; static_cast<double>(n) * sx <= x1 + 1e-9 * sx; ++n) {

@@ -31,8 +31,9 @@ class SvgChart {
   void add_band(double x0, double x1) { bands_.push_back({x0, x1}); }
   /// Fixes the ranges (default: the data's, with a margin).
   void set_range(double x0, double x1, double y0, double y1);
-  void flip_y() { flip_y_ = true; }  ///< image coordinates: v grows downwards
-  void log_y() { log_y_ = true; }    ///< log10 y axis (values <= 0 are dropped)
+  void flip_y() { flip_y_ = true; }        ///< image coordinates: v grows downwards
+  void log_y() { log_y_ = true; }          ///< log10 y axis (values <= 0 are dropped)
+  void integer_y() { integer_y_ = true; }  ///< y ticks at whole numbers only (counts)
 
   /// The chart as an SVG document of width x height pixels.
   std::string svg(int width = 720, int height = 420) const;
@@ -52,7 +53,7 @@ class SvgChart {
   std::vector<Bar> bars_;
   std::vector<Rect> rects_;
   std::vector<std::pair<double, double>> bands_;
-  bool fixed_ = false, flip_y_ = false, log_y_ = false;
+  bool fixed_ = false, flip_y_ = false, log_y_ = false, integer_y_ = false;
   double rx0_ = 0, rx1_ = 1, ry0_ = 0, ry1_ = 1;
 };
 
