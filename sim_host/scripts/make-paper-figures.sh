@@ -118,10 +118,14 @@ table3_poses_section() {
   poses_row "$dir/default.jsonl" 32 "w2 = 10, default profile, 30 s"
 }
 
-trials() {  # histogram (a): Test 1 with two more seeds over the 120 poses (about 1.5 h on two cores, resumable)
+trials() {  # histogram (a): Test 1 with two more seeds over the 120 poses, both profiles (about 3 h on two cores, resumable)
   mkdir -p results/campaign-trials
   for seed in 2 3; do
     "$campaign" --tests 1 --jobs 2 --quiet --extra "--seed $seed" --out "results/campaign-trials/test01-seed$seed.jsonl"
+  done
+  for seed in 2 3; do  # the default profile's trial 1 is results/campaign-default/test01.jsonl
+    "$campaign" --tests 1 --jobs 2 --quiet --extra "--profile default --seed $seed" \
+      --out "results/campaign-trials/test01-default-seed$seed.jsonl"
   done
 }
 
@@ -214,11 +218,16 @@ histograms() {  # convergence times from the committed campaign files
   $plot histogram "$out/convergence" results/campaign/test*.jsonl
   $plot histogram --by-test "$out/convergence-case" results/campaign/test0[1-4].jsonl
   $plot histogram "$out/convergence-default" results/campaign-default/test*.jsonl
-  # (a) three trials of Test 1: the campaign's seed and the two of the trials part.
+  # (a) three trials of Test 1: the campaign's seed and the two of the trials part, per profile.
   if [ -f results/campaign-trials/test01-seed3.jsonl ]; then
     cp results/campaign/test01.jsonl "$work/test01-seed1.jsonl"
     $plot histogram --by-file "$out/convergence-trial" "$work/test01-seed1.jsonl" \
       results/campaign-trials/test01-seed2.jsonl results/campaign-trials/test01-seed3.jsonl
+  fi
+  if [ -f results/campaign-trials/test01-default-seed3.jsonl ]; then
+    cp results/campaign-default/test01.jsonl "$work/test01-default-seed1.jsonl"
+    $plot histogram --by-file "$out/convergence-trial" "$work/test01-default-seed1.jsonl" \
+      results/campaign-trials/test01-default-seed2.jsonl results/campaign-trials/test01-default-seed3.jsonl
   fi
 }
 
