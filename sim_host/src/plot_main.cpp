@@ -223,7 +223,7 @@ int histograms(const std::string& prefix, const std::vector<std::string>& inputs
         std::snprintf(test, sizeof test, "test%02d", r.key.test);
         const std::string group = by_file ? stem + " " : (by_test ? test + std::string(" ") : std::string());
         times[group + r.scheme].push_back(*r.convergence_time_s);
-        extra.emplace(group + r.scheme, r.extra);
+        extra.emplace(group + r.scheme, by_file ? std::string() : r.extra);  // by file: the name says it
       }
   }
   int color = 0;
