@@ -3,12 +3,17 @@
 // the image and pipes the log). Each controller run of the image is the work
 // before one of its report lines ("config=NAME steps=N ..." or
 // "scheme=NAME steps=N ..."); the image's own output is read from --report.
+// With --profile FILE, also each guest instruction address's executed
+// instructions and model cycles over the whole log, one "ADDRESS
+// INSTRUCTIONS CYCLES" line each (hex address; sim_host/scripts/m7-profile.sh
+// maps them onto source lines).
 #include <cinttypes>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -38,11 +43,22 @@ std::vector<Run> read_report(const char* path) {
   return runs;
 }
 
+bool write_profile(const std::string& path, const std::map<std::uint32_t, mppi_vs::sim::OpCounts>& by_address) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) return false;
+  for (const auto& [address, c] : by_address)
+    std::fprintf(f, "%08" PRIx32 " %" PRIu64 " %.0f\n", address, c.instructions, mppi_vs::sim::m7_cycles(c));
+  return std::fclose(f) == 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string report_path;
+  std::string report_path, profile_path;
   mppi_vs::sim::FlagParser p;
+  p.add_valued("--profile", 1, [&profile_path](const mppi_vs::sim::FlagValues& v) {
+    return v.size() == 1 && !v[0].empty() ? (profile_path = v[0], std::string()) : "--profile expects a file name";
+  });
   p.add_valued("--report", 1, [&report_path](const mppi_vs::sim::FlagValues& v) {
     return v.size() == 1 && !v[0].empty() ? (report_path = v[0], std::string()) : "--report expects a file name";
   });
@@ -50,11 +66,17 @@ int main(int argc, char** argv) {
   const auto parsed = p.parse(mppi_vs::sim::FlagValues(argv + 1, argv + argc), err);
   if (parsed != mppi_vs::sim::CliParse::kOk || report_path.empty()) {
     if (!err.empty()) std::fprintf(stderr, "mppi_vs_m7_cycles: %s\n", err.c_str());
-    std::fprintf(stderr, "usage: mppi_vs_m7_cycles --report IMAGE_OUTPUT < QEMU_EXEC_LOG\n");
+    std::fprintf(stderr, "usage: mppi_vs_m7_cycles --report IMAGE_OUTPUT [--profile FILE] < QEMU_EXEC_LOG\n");
     return parsed == mppi_vs::sim::CliParse::kHelp ? 0 : 2;
   }
   std::ios::sync_with_stdio(false);  // tens of millions of log lines
-  const std::vector<mppi_vs::sim::OpCounts> segments = mppi_vs::sim::count_ops_by_segment(std::cin, "printf");
+  std::map<std::uint32_t, mppi_vs::sim::OpCounts> by_address;
+  const std::vector<mppi_vs::sim::OpCounts> segments =
+      mppi_vs::sim::count_ops_by_segment(std::cin, "printf", profile_path.empty() ? nullptr : &by_address);
+  if (!profile_path.empty() && !write_profile(profile_path, by_address)) {
+    std::fprintf(stderr, "mppi_vs_m7_cycles: cannot write %s\n", profile_path.c_str());
+    return 1;
+  }
   const std::vector<Run> runs = read_report(report_path.c_str());
   // A controller run is millions of instructions; a report line a few thousand.
   std::vector<mppi_vs::sim::OpCounts> work;

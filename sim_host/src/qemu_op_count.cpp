@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 #include <unordered_map>
+#include <utility>
 
 namespace mppi_vs::sim {
 namespace {
@@ -30,35 +31,50 @@ void count_instruction(const std::string& line, OpCounts& c) {
     ++c.idiv;
 }
 
-void add(OpCounts& to, const OpCounts& c) {
-  to.instructions += c.instructions;
-  to.fdiv32 += c.fdiv32;
-  to.fsqrt32 += c.fsqrt32;
-  to.fdiv64 += c.fdiv64;
-  to.fsqrt64 += c.fsqrt64;
-  to.idiv += c.idiv;
+void add(OpCounts& to, const OpCounts& c, std::uint64_t times = 1) {
+  to.instructions += times * c.instructions;
+  to.fdiv32 += times * c.fdiv32;
+  to.fsqrt32 += times * c.fsqrt32;
+  to.fdiv64 += times * c.fdiv64;
+  to.fsqrt64 += times * c.fsqrt64;
+  to.idiv += times * c.idiv;
 }
+
+// A translated block: its totals and, for the profile, each instruction's
+// guest address and kind, and how often the block ran.
+struct Listing {
+  OpCounts total;
+  std::vector<std::pair<std::uint32_t, OpCounts>> instructions;
+  std::uint64_t executions = 0;
+};
 
 }  // namespace
 
-std::vector<OpCounts> count_ops_by_segment(std::istream& log, const std::string& split_symbol) {
+std::vector<OpCounts> count_ops_by_segment(std::istream& log, const std::string& split_symbol,
+                                           std::map<std::uint32_t, OpCounts>* by_address) {
   // A block is known by its host code address, the first field of its exec
   // line ("Trace 0: 0x7f8204000100 [00800408/000009a4/00000110/ff020200] sym");
-  // the in_asm listing comes just before the block's first execution.
-  std::unordered_map<std::uint64_t, OpCounts> blocks;
+  // the in_asm listing comes just before the block's first execution. A host
+  // address QEMU reuses after flushing its code cache gets a new listing.
+  std::vector<Listing> listings;
+  std::unordered_map<std::uint64_t, std::size_t> blocks;  // host address -> listing
   std::vector<OpCounts> segments(1);
-  OpCounts listing;
+  Listing listing;
   bool in_listing = false, have_listing = false, in_split = false;
   std::string line;
   while (std::getline(log, line)) {
     if (line.rfind("IN:", 0) == 0) {
-      listing = OpCounts{};
+      listing = Listing{};
       in_listing = true;
       continue;
     }
     if (in_listing) {
       if (line.rfind("0x", 0) == 0) {
-        count_instruction(line, listing);
+        OpCounts one;
+        count_instruction(line, one);
+        add(listing.total, one);
+        if (by_address)
+          listing.instructions.emplace_back(static_cast<std::uint32_t>(std::strtoul(line.c_str(), nullptr, 16)), one);
         continue;
       }
       in_listing = false;
@@ -69,15 +85,22 @@ std::vector<OpCounts> count_ops_by_segment(std::istream& log, const std::string&
     if (p == std::string::npos) continue;
     const std::uint64_t key = std::strtoull(line.c_str() + p, nullptr, 16);
     if (have_listing) {
-      blocks[key] = listing;
+      blocks[key] = listings.size();
+      listings.push_back(std::move(listing));
       have_listing = false;
     }
     const bool split = rb != std::string::npos && line.compare(rb + 2, split_symbol.size(), split_symbol) == 0;
     if (split && !in_split) segments.emplace_back();
     in_split = split;
     const auto it = blocks.find(key);
-    if (it != blocks.end()) add(segments.back(), it->second);
+    if (it == blocks.end()) continue;
+    Listing& l = listings[it->second];
+    add(segments.back(), l.total);
+    ++l.executions;
   }
+  if (by_address)
+    for (const Listing& l : listings)
+      for (const auto& [address, one] : l.instructions) add((*by_address)[address], one, l.executions);
   return segments;
 }
 

@@ -3,6 +3,7 @@
 // image, with the blocks shortened), so every count below is countable by eye.
 #include <gtest/gtest.h>
 
+#include <map>
 #include <sstream>
 
 #include "mppi_vs/qemu_op_count.hpp"
@@ -89,4 +90,28 @@ TEST(QemuOpCount, CyclesAddTheDivideAndSquareRootLatencies) {
   c.idiv = 1;
   // 1000 + 3 x (16 - 1) + 1 x (30 - 1) + 1 x (12 - 1)
   EXPECT_DOUBLE_EQ(mppi_vs::sim::m7_cycles(c), 1000.0 + 45.0 + 29.0 + 11.0);
+}
+
+TEST(QemuOpCount, TheProfileCountsEachAddressOverAllItsListings) {
+  // A runs twice, then QEMU reuses A's host address for B, which runs three
+  // times, and A is translated again elsewhere and runs once: per address,
+  // A's instructions 3 times, B's 3 times; the segments are unchanged.
+  const std::string a1 = trace("0x7f0000000100", "00001000", "f");
+  const std::string a2 = trace("0x7f0000000500", "00001000", "f");
+  const std::string log = std::string(kBlockA) + a1 + a1 + kBlockB + a1 + a1 + a1 + kBlockA + a2;
+  std::map<std::uint32_t, OpCounts> by_address;
+  std::istringstream in(log);
+  const auto s = count_ops_by_segment(in, "printf", &by_address);
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_EQ(s[0].instructions, 3u * 3u + 3u * 2u);
+  ASSERT_EQ(by_address.size(), 5u);
+  for (const std::uint32_t pc : {0x1000u, 0x1004u, 0x1008u, 0x2000u, 0x2004u})
+    EXPECT_EQ(by_address[pc].instructions, 3u) << std::hex << pc;
+  EXPECT_EQ(by_address[0x1000u].fdiv32, 3u);
+  EXPECT_EQ(by_address[0x1004u].fdiv32, 0u);
+  EXPECT_EQ(by_address[0x2000u].fsqrt64, 3u);
+  EXPECT_EQ(by_address[0x2004u].idiv, 3u);
+  std::uint64_t total = 0;
+  for (const auto& [pc, c] : by_address) total += c.instructions;
+  EXPECT_EQ(total, s[0].instructions);
 }

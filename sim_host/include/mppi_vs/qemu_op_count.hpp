@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <istream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -26,7 +27,11 @@ struct OpCounts {
 /// ends the work before it). Consecutive blocks of that function are one
 /// entry. Segment 0 is the work before the first entry; segment i starts at
 /// the i-th entry (the function's own work included). Other lines are skipped.
-std::vector<OpCounts> count_ops_by_segment(std::istream& log, const std::string& split_symbol);
+/// If by_address is given, it receives each guest instruction address's
+/// counts over the whole log (the profile that m7-profile.sh maps onto source
+/// lines).
+std::vector<OpCounts> count_ops_by_segment(std::istream& log, const std::string& split_symbol,
+                                           std::map<std::uint32_t, OpCounts>* by_address = nullptr);
 
 /// Cortex-M7 cycles on a conservative model: one cycle per instruction, plus
 /// the full latency of every divide and square root as a stall (16 cycles in
