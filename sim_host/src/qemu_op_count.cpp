@@ -87,6 +87,7 @@ std::vector<OpCounts> count_ops_by_segment(std::istream& log, const std::string&
     if (have_listing) {
       blocks[key] = listings.size();
       listings.push_back(std::move(listing));
+      listing = Listing{};
       have_listing = false;
     }
     const bool split = rb != std::string::npos && line.compare(rb + 2, split_symbol.size(), split_symbol) == 0;
