@@ -5,9 +5,11 @@
 # mppi_vs_m7_cycles, which counts the divides and square roots that -icount
 # prices as one instruction. Slow: QEMU logs each block it runs (about 5 min
 # for the sweep image on a 2-vCPU VM). Needs the m7 and host-release builds.
-#   bash sim_host/scripts/m7-cycle-budget.sh build/m7/platform/board/mppi_vs_image_sweep.elf
+#   bash sim_host/scripts/m7-cycle-budget.sh build/m7/platform/board/mppi_vs_image_sweep.elf [TOOL FLAGS]
+# Flags after the image go to mppi_vs_m7_cycles (m7-profile.sh passes --profile).
 set -euo pipefail
 elf=$1
+shift
 tool=${MPPI_VS_M7_CYCLES:-build/host-release/sim_host/mppi_vs_m7_cycles}
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
@@ -17,5 +19,5 @@ qemu-system-arm -M mps2-an500 -nographic -semihosting-config enable=on,target=na
 qemu=$!
 # The image writes through semihosting to stderr, unbuffered, so the report
 # is complete when QEMU closes the log at exit.
-"$tool" --report "$dir/report" <"$dir/log"
+"$tool" --report "$dir/report" "$@" <"$dir/log"
 wait "$qemu"

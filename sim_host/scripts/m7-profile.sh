@@ -14,16 +14,10 @@
 set -euo pipefail
 elf=$1
 top=${2:-30}
-tool=${MPPI_VS_M7_CYCLES:-build/host-release/sim_host/mppi_vs_m7_cycles}
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
-mkfifo "$dir/log"
-qemu-system-arm -M mps2-an500 -nographic -semihosting-config enable=on,target=native \
-  -icount shift=0,align=off,sleep=off -kernel "$elf" -d in_asm,exec,nochain -D "$dir/log" >"$dir/report" 2>&1 &
-qemu=$!
-"$tool" --report "$dir/report" --profile "$dir/profile" <"$dir/log"
-status=0
-wait "$qemu" || status=$?  # the image's own verdict (its hash check), reported at the end
+status=0  # the image's own verdict (its hash check), reported at the end
+bash "$(dirname "$0")/m7-cycle-budget.sh" "$elf" --profile "$dir/profile" || status=$?
 cut -d' ' -f1 "$dir/profile" | sed 's/^/0x/' | arm-none-eabi-addr2line -e "$elf" >"$dir/lines"
 # "ADDRESS INSTRUCTIONS CYCLES /path/file.hpp:123 (discriminator 2)" -> file.hpp:123
 paste -d' ' "$dir/profile" "$dir/lines" | awk '{ n = split($4, p, "/"); print $3, p[n] }' >"$dir/cycles"
