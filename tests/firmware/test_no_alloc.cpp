@@ -85,7 +85,7 @@ TEST(NoAllocation, MppiControlStepsSerialAndThreaded) {
   ASSERT_EQ(c.reset(f), Status::kOk);
   platform::ThreadPool pool(2);  // created at start-up
   Vec6<float> v;
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(MPPI_VS_TEST_ASAN)
   // The sanitizer runtimes allocate lazily the first time a path runs (3
   // allocations in the first serial and pooled steps, none after): warm up.
   // Without sanitizers the count starts at the very first step.
@@ -129,7 +129,7 @@ TEST(NoAllocation, MppiLoopTickWithTheJointTermAndEncoder) {
     encoder.post(q);
     return loop.tick().status;
   };
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(MPPI_VS_TEST_ASAN)
   ASSERT_EQ(tick(0), Status::kOk);  // the sanitizer runtimes' lazy first-use allocations (see above)
 #endif
   const std::size_t before = test::allocation_count();
