@@ -4,7 +4,7 @@
 #include <cstdlib>
 #include <new>
 
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(MPPI_VS_TEST_ASAN)
 // Under AddressSanitizer the allocator is ASan's: count through its hooks,
 // which see malloc, calloc, realloc and operator new alike.
 extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*, std::size_t),
@@ -25,9 +25,9 @@ std::size_t allocation_count() { return g_installed ? g_allocations.load() : 0; 
 
 extern "C" {
 // glibc's own entry points, which the counting operators forward to.
-void* __libc_malloc(std::size_t);               // NOLINT(bugprone-reserved-identifier)
-void* __libc_calloc(std::size_t, std::size_t);  // NOLINT(bugprone-reserved-identifier)
-void* __libc_realloc(void*, std::size_t);       // NOLINT(bugprone-reserved-identifier)
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
 }
 
 namespace {
@@ -63,4 +63,4 @@ void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
-#endif  // __SANITIZE_ADDRESS__
+#endif  // MPPI_VS_TEST_ASAN
