@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # Installs what the builds need, from Debian's packages. Idempotent.
 #   bash .ci/install-deps.sh          host build (cmake, g++, Eigen, GoogleTest, Benchmark, CLI11, nlohmann-json, GNU parallel,
-#                                     clang and its libFuzzer runtime for the fuzz preset, clang-tidy)
+#                                     clang with its sanitizer, libFuzzer and OpenMP runtimes for the host-asan
+#                                     preset, clang-tidy)
 #   bash .ci/install-deps.sh --cross  also the Cortex-M7 and aarch64 cross compilers and QEMU
 #   bash .ci/install-deps.sh --visp   also ViSP 3.5 (libvisp-dev), the oracle of tests/visp/
 set -euo pipefail
 packages=(cmake ninja-build g++ libeigen3-dev libgtest-dev googletest libbenchmark-dev libcli11-dev nlohmann-json3-dev parallel
-          clang libclang-rt-14-dev clang-tidy)
+          clang libclang-rt-14-dev libomp-dev clang-tidy)
 for arg in "$@"; do
   case $arg in
     --cross)
