@@ -3,7 +3,10 @@ find_package(benchmark REQUIRED)
 add_executable(bench_classical firmware/bench_classical.cpp)
 target_link_libraries(bench_classical PRIVATE mppi_vs_firmware mppi_vs_warnings benchmark::benchmark_main)
 
-add_executable(bench_mppi firmware/bench_mppi.cpp)
+# The grid in three more files: as one, bench_mppi.cpp was the host build's
+# longest job, the last 2 min of it on one core.
+add_executable(bench_mppi firmware/bench_mppi.cpp firmware/bench_mppi_grid_ibvs.cpp firmware/bench_mppi_grid_3dvs.cpp
+                          firmware/bench_mppi_grid_pbvs.cpp)
 target_link_libraries(bench_mppi PRIVATE mppi_vs_platform mppi_vs_warnings benchmark::benchmark_main Threads::Threads)
 
 add_executable(bench_episode_latency sim_host/bench_episode_latency.cpp)

@@ -1,0 +1,7 @@
+// bench_mppi's K x T grid for MPPI-PBVS without a visibility term (bench_mppi.hpp).
+#include "bench_mppi.hpp"
+
+using namespace mppi_vs;
+using mppi_vs::bench::BM_MppiStep;
+
+MPPI_VS_GRID(mppi::PbvsModel<mppi::PbvsVisibility::kNone>);
