@@ -12,7 +12,7 @@ set(fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
 # coverage instrumentation too (fuzzer-no-link; the control loop, MPPI and
 # C-IBVS of fuzz_frame_to_command are headers, compiled into the target).
 # Only these sources: coverage of the whole library slowed the sanitized
-# suite's closed-loop tests up to 4.5x.
+# suite's closed-loop tests 1.6x (EarlyStop.*: 111 s against 69 s).
 set(fuzzed_sources campaign_files.cpp campaign_report.cpp cli.cpp flag_parser.cpp task.cpp text_numbers.cpp)
 list(TRANSFORM fuzzed_sources PREPEND ${PROJECT_SOURCE_DIR}/sim_host/src/)
 set_source_files_properties(${fuzzed_sources} DIRECTORY ${PROJECT_SOURCE_DIR}/sim_host
