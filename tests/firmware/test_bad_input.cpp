@@ -170,6 +170,76 @@ TEST(BadInput, EveryParameterCaseHasItsStatusAndAZeroCommand) {
   }
 }
 
+// The depth estimate through the loop: a robot that reports an absurd or a
+// non-finite executed twist (odometry, LatchVelocityActuator::report_applied)
+// spoils the MPPI-IBVS controller's depth estimate. That period gets
+// kInvalidDepth and a zero command; the next one restarts the controller from
+// its (good) frame and servos again. Before, a NaN estimate refused every
+// later step with kNonFiniteInput, for good.
+TEST(BadInput, ADepthEstimateGoneBadGivesInvalidDepthThenTheLoopRestarts) {
+  Vec6<float> retreat = Vec6<float>::Zero(), nan = Vec6<float>::Zero();
+  retreat(2) = 200.0f;  // v_z 200 m/s for one 20 ms period: the depths drop by 4 m
+  nan(4) = kNaN;
+  for (const Vec6<float>& twist : {retreat, nan}) {
+    Rig rig;
+    ASSERT_EQ(rig.controller.configure(bounded_params(), model(), CameraIntrinsics<float>::paper()), Status::kOk);
+    for (int k = 0; k < 3; ++k) ASSERT_EQ(rig.tick_with(rig.good_frame()).status, Status::kOk);
+    rig.actuator.report_applied(twist);
+    const LoopTick<float> bad = rig.tick_with(rig.good_frame());
+    EXPECT_EQ(bad.status, Status::kInvalidDepth);
+    EXPECT_EQ(rig.actuator.last().norm(), 0.0f);
+    const LoopTick<float> back = rig.tick_with(rig.good_frame());
+    EXPECT_EQ(back.status, Status::kOk);
+    EXPECT_TRUE(finite_within_bounds(back.command));
+    EXPECT_GT(back.command.norm(), 0.0f);
+    EXPECT_TRUE(rig.controller.depth().valid());
+  }
+}
+
+// Whatever a controller returns, the loop never sends a non-finite twist:
+// a controller that says kOk with a NaN or infinite command gets zero sent
+// and kNonFiniteInput; the same for its fallback on kDeadlineOverrun.
+TEST(BadInput, TheLoopNeverSendsANonFiniteCommand) {
+  struct LyingController {
+    Vec6<float> command = Vec6<float>::Zero();
+    Status status = Status::kOk;
+    Status reset(const FeatureFrame<float>&) { return Status::kOk; }
+    Status step(const FeatureFrame<float>&, Vec6<float>& v, const Deadline&) {
+      v = command;
+      return status;
+    }
+    void observe_applied_twist(const Vec6<float>&) {}
+  };
+  using LyingLoop = ControlLoop<float, LyingController, StepClock, platform::MailboxFeatureSensor<float>,
+                                platform::LatchVelocityActuator<float>>;
+  LyingController controller;
+  StepClock clock;
+  platform::MailboxFeatureSensor<float> sensor;
+  platform::LatchVelocityActuator<float> actuator;
+  LyingLoop loop{controller, clock, sensor, actuator};
+  std::uint32_t sequence = 0;
+  const auto tick = [&] {
+    FeatureFrame<float> f = test::frame_at(kStart);
+    f.sequence = ++sequence;
+    f.stamp_ns = clock.t;
+    sensor.post(f);
+    return loop.tick();
+  };
+  for (const Status s : {Status::kOk, Status::kDeadlineOverrun})
+    for (const float bad : {kNaN, kInf, -kInf}) {
+      controller.command = Vec6<float>::Constant(0.01f);
+      controller.status = Status::kOk;
+      ASSERT_EQ(tick().status, Status::kOk);
+      ASSERT_GT(actuator.last().norm(), 0.0f);
+      controller.command(3) = bad;
+      controller.status = s;
+      const LoopTick<float> t = tick();
+      EXPECT_EQ(t.status, Status::kNonFiniteInput) << to_string(s) << " " << bad;
+      EXPECT_EQ(t.command.norm(), 0.0f);
+      EXPECT_EQ(actuator.last().norm(), 0.0f);
+    }
+}
+
 // The joints through the loop's encoder port (MppiController::observe_joints):
 // no reading, or a non-finite one with the joint-limit term on, gets its
 // status and a zero command that period, and the next good reading recovers.

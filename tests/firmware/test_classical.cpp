@@ -133,6 +133,93 @@ TEST(Classical, InvalidParametersAreRejected) {
   EXPECT_EQ(law.configure(p, test::target_at(kGoal)), Status::kInvalidParameter);
 }
 
+// An infinite gain or bound passed a bare "> 0" test, and the command came
+// out NaN with kOk (inf x 0 in the saturation); a non-finite target made
+// the error, and so the command, NaN. Each is refused at configure, and the
+// law then commands zero.
+TEST(Classical, NonFiniteParametersAndTargetsAreRejected) {
+  constexpr float kInf = std::numeric_limits<float>::infinity();
+  constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+  struct ParamCase {
+    const char* name;
+    void (*spoil)(ClassicalParams<float>&);
+  };
+  const ParamCase param_cases[] = {
+      {"lambda inf", [](ClassicalParams<float>& p) { p.lambda = kInf; }},
+      {"dt inf", [](ClassicalParams<float>& p) { p.dt = kInf; }},
+      {"v_max inf", [](ClassicalParams<float>& p) { p.v_max = kInf; }},
+      {"w_max inf", [](ClassicalParams<float>& p) { p.w_max = kInf; }},
+      {"fu inf", [](ClassicalParams<float>& p) { p.cam_hat.fu = kInf; }},
+      {"u0 NaN", [](ClassicalParams<float>& p) { p.cam_hat.u0 = kNaN; }},
+      {"v0 inf", [](ClassicalParams<float>& p) { p.cam_hat.v0 = -kInf; }},
+  };
+  struct TargetCase {
+    const char* name;
+    void (*spoil)(VisualTarget<float>&);
+  };
+  const TargetCase target_cases[] = {
+      {"s* NaN", [](VisualTarget<float>& t) { t.uv[2](0) = kNaN; }},
+      {"P* inf", [](VisualTarget<float>& t) { t.cP[1](1) = kInf; }},
+      {"Z* negative", [](VisualTarget<float>& t) { t.cP[0](2) = -0.5f; }},
+      {"cdMo NaN", [](VisualTarget<float>& t) { t.cdMo.t(2) = kNaN; }},
+  };
+  const auto frame = test::frame_at(pose_from_paper(0.1, 0.0, -1.0, 0.0, 0.0, 20.0));
+  const auto expect_refused = [&](auto law, const ClassicalParams<float>& p, const VisualTarget<float>& t,
+                                  const char* name) {
+    EXPECT_EQ(law.configure(p, t), Status::kInvalidParameter) << name;
+    EXPECT_EQ(law.reset(frame), Status::kInvalidParameter) << name;
+    Vec6<float> v = Vec6<float>::Constant(7.0f);
+    EXPECT_EQ(law.step(frame, v), Status::kInvalidParameter) << name;
+    EXPECT_EQ(v.norm(), 0.0f) << name;
+  };
+  for (const ParamCase& c : param_cases) {
+    ClassicalParams<float> p;
+    c.spoil(p);
+    expect_refused(ClassicalIbvs<float>(), p, test::target_at(kGoal), c.name);
+    expect_refused(Classical3dvs<float>(), p, test::target_at(kGoal), c.name);
+    expect_refused(ClassicalPbvs<float>(), p, test::target_at(kGoal), c.name);
+  }
+  for (const TargetCase& c : target_cases) {
+    VisualTarget<float> t = test::target_at(kGoal);
+    c.spoil(t);
+    expect_refused(ClassicalIbvs<float>(), ClassicalParams<float>(), t, c.name);
+    expect_refused(Classical3dvs<float>(), ClassicalParams<float>(), t, c.name);
+    expect_refused(ClassicalPbvs<float>(), ClassicalParams<float>(), t, c.name);
+  }
+}
+
+// CASE #0 and #3 build L_hat from the propagated depth estimate. A twist
+// that drives it below zero (or a non-finite one, which makes it NaN) gives
+// kInvalidDepth and zero velocity, where it used to command with the
+// translation columns flipped; the cases that do not use the estimate, and
+// measured depths, go on; reset() from a good frame restores it.
+TEST(ClassicalIbvs, AnUnusableDepthEstimateGivesInvalidDepth) {
+  const auto f = test::frame_at(pose_from_paper(0.1, -0.1, -1.0, 5.0, -10.0, 30.0));
+  Vec6<float> retreat = Vec6<float>::Zero(), nan = Vec6<float>::Zero();
+  retreat(2) = 200.0f;  // v_z 200 m/s for 20 ms: Z drops by 4 m
+  nan(3) = std::numeric_limits<float>::quiet_NaN();
+  for (const Vec6<float>& twist : {retreat, nan})
+    for (const InteractionCase c : {InteractionCase::kCurrent, InteractionCase::kCurrentDesiredDepth,
+                                    InteractionCase::kDesired, InteractionCase::kMean})
+      for (const bool measured : {false, true}) {
+        ClassicalParams<float> p;
+        p.l_case = c;
+        p.measured_depth = measured;
+        ClassicalIbvs<float> law;
+        ASSERT_EQ(law.configure(p, test::target_at(kGoal)), Status::kOk);
+        ASSERT_EQ(law.reset(f), Status::kOk);
+        law.observe_applied_twist(twist);
+        EXPECT_FALSE(law.depth().valid());
+        const bool uses_estimate = !measured && (c == InteractionCase::kCurrent || c == InteractionCase::kMean);
+        Vec6<float> v = Vec6<float>::Constant(7.0f);
+        EXPECT_EQ(law.step(f, v), uses_estimate ? Status::kInvalidDepth : Status::kOk) << static_cast<int>(c);
+        EXPECT_EQ(v.norm() == 0.0f, uses_estimate) << static_cast<int>(c);
+        ASSERT_EQ(law.reset(f), Status::kOk);
+        EXPECT_EQ(law.step(f, v), Status::kOk) << static_cast<int>(c);
+        EXPECT_GT(v.norm(), 0.0f);
+      }
+}
+
 TEST(DepthEstimator, PropagationMatchesTrueMotionToSecondOrder) {
   // Move the camera with a twist for dt; the estimate's error is O(dt^2).
   const Pose<double> oMc = pose_from_paper(0.1, -0.1, -1.0, 5.0, -10.0, 30.0);

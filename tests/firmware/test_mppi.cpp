@@ -323,6 +323,37 @@ TEST(GaussianLanes, MatchesDoubleBoxMullerAndIsStandardNormal) {
   EXPECT_NEAR(sum_sq / n, 1.0, 0.01);  // std of the variance estimate 0.0025
 }
 
+// The fixed-point sums hold at the int64 limits instead of overflowing: 4096 blocks of
+// the largest value (a group term that validation does not bound) used to
+// wrap the int64 accumulator negative (undefined behaviour), and two
+// saturated workers' sums overflowed in the merge. In range the sums stay
+// exact: 3 x 0.25 + 2 x (-0.5) is -0.25 exactly.
+TEST(WeightedSums, SaturateInsteadOfOverflowing) {
+  constexpr std::int64_t kMax = std::numeric_limits<std::int64_t>::max();
+  constexpr std::int64_t kMin = std::numeric_limits<std::int64_t>::min();
+  WeightedSums<2, 1> sums;
+  const float big[6] = {1e30f, -1e30f, 4e6f, -4e6f, 0.0f, 0.0f};
+  for (int b = 0; b < 4096; ++b) sums.add(b % 2, 0, 1.0f, big);
+  for (int w = 0; w < 2; ++w) {
+    EXPECT_EQ(sums.num[w][0][0], kMax);
+    EXPECT_EQ(sums.num[w][0][1], kMin);
+    EXPECT_EQ(sums.num[w][0][2], kMax);
+    EXPECT_EQ(sums.num[w][0][3], kMin);
+  }
+  float d[6];
+  sums.delta(0, d);
+  EXPECT_GT(d[0], 0.0f);  // the merge saturates too: positive, not wrapped
+  EXPECT_LT(d[1], 0.0f);
+  EXPECT_EQ(d[4], 0.0f);
+  WeightedSums<1, 1> exact;
+  for (const float x : {0.25f, -0.5f, 0.25f, -0.5f, 0.25f}) {
+    const float v[6] = {x, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f};
+    exact.add(0, 0, 1.0f, v);
+  }
+  exact.delta(0, d);
+  EXPECT_FLOAT_EQ(d[0], -0.05f);
+}
+
 TEST(WeightExp, MatchesLibmOnNonPositiveArgumentsAndFlushesBelow87) {
   double worst = 0.0;
   for (int i = 0; i <= 100000; ++i) {

@@ -106,6 +106,21 @@ TEST(DeterministicMath, SinCosFloat) {
   EXPECT_TRUE(std::isnan(dm::sin(std::numeric_limits<float>::infinity())));
 }
 
+// From 3.3e9 rad on the quadrant count overflowed the int it is rounded to
+// (undefined behaviour; on x86-64 a finite garbage value): now NaN, as for
+// non-finite arguments and as lanes::sincos already was.
+TEST(DeterministicMath, SinCosRefuseArgumentsTooLargeToReduce) {
+  for (const float x : {3.3e9f, 1e10f, -4e9f, 3e38f}) {
+    EXPECT_TRUE(std::isnan(dm::sin(x))) << x;
+    EXPECT_TRUE(std::isnan(dm::cos(x))) << x;
+  }
+  EXPECT_TRUE(std::isnan(dm::sin(1e12)));
+  EXPECT_TRUE(std::isnan(dm::cos(-1e12)));
+  EXPECT_TRUE(std::isnan(dm::cos(std::numeric_limits<double>::quiet_NaN())));
+  // Just below the bound the double kernel still reduces (its accuracy there is not claimed).
+  EXPECT_LE(std::abs(dm::sin(3.29e9)), 1.0);
+}
+
 TEST(DeterministicMath, Atan2) {
   for (int i = 0; i < 3600; ++i) {
     const double a = -3.14159 + i * (2 * 3.14159 / 3600);

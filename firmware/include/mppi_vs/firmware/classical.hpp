@@ -27,10 +27,16 @@ struct ClassicalParams {
   bool measured_depth = false;
 };
 
+/// kOk if every gain, period, bound and focal length is finite and positive
+/// and the principal point finite: an infinite gain or bound passed a bare
+/// "> 0" test and turned the command into NaN (inf x 0 in the saturation).
 template <class T>
 inline Status validate_params(const ClassicalParams<T>& p) {
-  if (!(p.lambda > T(0)) || !(p.dt > T(0)) || !(p.v_max > T(0)) || !(p.w_max > T(0))) return Status::kInvalidParameter;
-  if (!(p.cam_hat.fu > T(0)) || !(p.cam_hat.fv > T(0))) return Status::kInvalidParameter;
+  const auto positive = [](T x) { return x > T(0) && dmath::is_finite(x); };  // false for NaN
+  if (!positive(p.lambda) || !positive(p.dt) || !positive(p.v_max) || !positive(p.w_max))
+    return Status::kInvalidParameter;
+  if (!positive(p.cam_hat.fu) || !positive(p.cam_hat.fv)) return Status::kInvalidParameter;
+  if (!dmath::is_finite(p.cam_hat.u0) || !dmath::is_finite(p.cam_hat.v0)) return Status::kInvalidParameter;
   if (static_cast<int>(p.l_case) > 3) return Status::kInvalidParameter;
   return Status::kOk;
 }
@@ -39,10 +45,12 @@ inline Status validate_params(const ClassicalParams<T>& p) {
 template <class T>
 class ClassicalLawBase {
  public:
+  /// kInvalidParameter for bad parameters or a target that is not finite
+  /// with positive depths (validate_target).
   Status configure(const ClassicalParams<T>& params, const VisualTarget<T>& target) {
     params_ = params;
     target_ = target;
-    configured_ = validate_params(params) == Status::kOk;
+    configured_ = validate_params(params) == Status::kOk && validate_target(target) == Status::kOk;
     initialized_ = false;
     return configured_ ? Status::kOk : Status::kInvalidParameter;
   }
@@ -105,12 +113,18 @@ class ClassicalIbvs : public ClassicalLawBase<T> {
     if (this->initialized_) depth_.propagate(v_applied, last_uv_, this->params_.cam_hat, this->params_.dt);
   }
 
-  /// A few microseconds: the deadline is not polled.
+  /// A few microseconds: the deadline is not polled. kInvalidDepth (zero
+  /// twist) if CASE #0 or #3 would use a depth estimate that is not finite
+  /// and positive (a drift, or a non-finite applied twist): the control loop
+  /// then restarts the law from the next good frame.
   Status step(const FeatureFrame<T>& frame, Vec6<T>& v_c, const Deadline&) { return step(frame, v_c); }
   Status step(const FeatureFrame<T>& frame, Vec6<T>& v_c) {
     const Status s = this->check(frame, v_c);
     if (s != Status::kOk) return s;
     const ClassicalParams<T>& p = this->params_;
+    const bool uses_estimate =
+        !p.measured_depth && (p.l_case == InteractionCase::kCurrent || p.l_case == InteractionCase::kMean);
+    if (uses_estimate && !depth_.valid()) return Status::kInvalidDepth;
     std::array<T, kNumPoints> Z_star, Z = depth_.Z;
     for (int i = 0; i < kNumPoints; ++i) {
       Z_star[i] = this->target_.cP[i](2);

@@ -54,9 +54,12 @@ class ControlLoop {
   /// One period. The actuator receives zero velocity on any failure, and on
   /// kDeadlineOverrun the controller's fallback (an MPPI controller: the plan
   /// it made last period for this one) for at most max_fallback_periods in a
-  /// row. The controller recovers by itself when good frames return. A
-  /// period without a good joint reading (kNoJointReading, or the
-  /// controller's status for it) drops its frame and commands zero.
+  /// row. The controller recovers by itself when good frames return; after
+  /// kInvalidDepth from a step (its depth estimate became unusable) the loop
+  /// restarts it with reset() on the next good frame. A period without a
+  /// good joint reading (kNoJointReading, or the controller's status for it)
+  /// drops its frame and commands zero. A command that is not finite is
+  /// never sent: zero instead, with kNonFiniteInput.
   LoopTick<T> tick() {
     LoopTick<T> out;
     const std::uint64_t t0 = clock_.now_ns();
@@ -75,11 +78,21 @@ class ControlLoop {
         started_ = true;
         out.status = controller_.step(frame, out.command, deadline);
       }
+      // The frame passed the guard, so the controller's own depth estimate failed: restart it.
+      if (started_ && out.status == Status::kInvalidDepth) started_ = false;
       out.compute_ns = clock_.now_ns() - t0;
     }
-    overruns_ = out.status == Status::kDeadlineOverrun ? overruns_ + 1 : 0;
+    // Saturates one past the limit: no overflow however long the overruns last.
+    if (out.status != Status::kDeadlineOverrun)
+      overruns_ = 0;
+    else if (overruns_ <= config_.max_fallback_periods)
+      ++overruns_;
     const bool fallback_ok = out.status == Status::kDeadlineOverrun && overruns_ <= config_.max_fallback_periods;
     if (out.status != Status::kOk && !fallback_ok) out.command.setZero();
+    if (!all_finite(out.command)) {
+      out.command.setZero();
+      out.status = Status::kNonFiniteInput;
+    }
     actuator_.send(out.command);
     return out;
   }

@@ -6,6 +6,7 @@
 #include <array>
 
 #include "mppi_vs/model/camera.hpp"
+#include "mppi_vs/model/math.hpp"
 
 namespace mppi_vs {
 
@@ -15,6 +16,14 @@ struct DepthEstimator {
 
   void reset(const std::array<Vec3<T>, kNumPoints>& cP) {
     for (int i = 0; i < kNumPoints; ++i) Z[i] = cP[i](2);
+  }
+
+  /// Every depth finite and positive. A drift below zero or a non-finite
+  /// twist (propagate passes NaN on) makes the estimate unusable until reset.
+  bool valid() const {
+    for (int i = 0; i < kNumPoints; ++i)
+      if (!(Z[i] > T(0)) || !dmath::is_finite(Z[i])) return false;
+    return true;
   }
 
   /// Advances the estimate by dt [s] under the twist v_c (camera frame),

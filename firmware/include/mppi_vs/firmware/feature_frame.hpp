@@ -45,6 +45,18 @@ struct VisualTarget {
   Pose<T> cdMo;                        ///< desired object pose in the camera frame
 };
 
+/// Checks that a target can be servoed to: every value finite, depths
+/// positive; kNonFiniteInput or kInvalidDepth otherwise.
+template <class T>
+inline Status validate_target(const VisualTarget<T>& t) {
+  for (int i = 0; i < kNumPoints; ++i) {
+    if (!all_finite(t.uv[i]) || !all_finite(t.cP[i])) return Status::kNonFiniteInput;
+    if (!(t.cP[i](2) > T(0))) return Status::kInvalidDepth;
+  }
+  if (!all_finite(t.cdMo.R) || !all_finite(t.cdMo.t)) return Status::kNonFiniteInput;
+  return Status::kOk;
+}
+
 /// Target seen from the desired camera pose oMcd through the camera cam
 /// ("teach by showing": s* is what the real camera images there).
 template <class T>

@@ -54,11 +54,12 @@ inline float flip_sign(float a, std::uint32_t sign_bit) {
 /// where that makes no difference (comparisons, or a - b with b != 0).
 inline float abs(float a) { return dmath::detail::from_bits<float>(dmath::detail::to_bits(a) & 0x7FFFFFFFu); }
 
-/// s = dmath::sin(x), c = dmath::cos(x) [x in rad], bit for bit, for
-/// |x| < 3.3e9 (dmath's accurate range is |x| < 6000); NaN beyond and for a
-/// non-finite x, where the scalar reduction's x 2/pi would overflow an int (UB).
+/// s = dmath::sin(x), c = dmath::cos(x) [x in rad], bit for bit for every x:
+/// NaN, as there, from |x| = 3.3e9 on and for a non-finite x, where the
+/// reduction's x 2/pi would overflow an int (UB); dmath's accurate range is
+/// |x| < 6000.
 MPPI_VS_LANE_INLINE void sincos(float x, float& s, float& c) {
-  const std::uint32_t in_range = mask(abs(x) < 3.3e9f);  // false for NaN
+  const std::uint32_t in_range = mask(abs(x) < dmath::detail::kMaxTrigArg<float>);  // false for NaN
   float r = 0.0f;
   const int q = dmath::detail::reduce_pio2(select(in_range, x, 0.0f), r);
   const float sk = dmath::detail::sin_kernel(r), ck = dmath::detail::cos_kernel(r);

@@ -184,8 +184,15 @@ inline T cos_kernel(T r) {
   return p;
 }
 
+// The largest argument of sin and cos, exclusive: from 3.3e9 on, the
+// quadrant count x 2/pi no longer fits the int of round_to_int (2^31 pi/2 =
+// 3.37e9), a float-to-int overflow (undefined behaviour), so they return NaN
+// there, and lanes::sincos the same, bit for bit. Far beyond any accuracy.
+template <class T>
+constexpr T kMaxTrigArg = T(3.3e9);
+
 // x = k pi/2 + r with |r| <= pi/4; returns k mod 4. Accurate for |x| < 1e5
-// (double) and |x| < 6000 (float).
+// (double) and |x| < 6000 (float); |x| < kMaxTrigArg.
 template <class T>
 inline int reduce_pio2(T x, T& r) {
   constexpr bool kD = kIsDouble<T>;
@@ -204,10 +211,11 @@ inline int reduce_pio2(T x, T& r) {
 
 }  // namespace detail
 
-/// sin(x), x in radians; accurate for |x| < 1e5 (float: 6000), NaN for non-finite x.
+/// sin(x), x in radians; accurate for |x| < 1e5 (float: 6000), NaN for
+/// |x| >= 3.3e9 (kMaxTrigArg) and for non-finite x.
 template <class T>
 inline T sin(T x) {
-  if (!is_finite(x)) return std::numeric_limits<T>::quiet_NaN();
+  if (!(abs(x) < detail::kMaxTrigArg<T>)) return std::numeric_limits<T>::quiet_NaN();
   T r;
   switch (detail::reduce_pio2(x, r)) {
     case 0: return detail::sin_kernel(r);
@@ -217,10 +225,11 @@ inline T sin(T x) {
   }
 }
 
-/// cos(x), x in radians; accurate for |x| < 1e5 (float: 6000), NaN for non-finite x.
+/// cos(x), x in radians; accurate for |x| < 1e5 (float: 6000), NaN for
+/// |x| >= 3.3e9 (kMaxTrigArg) and for non-finite x.
 template <class T>
 inline T cos(T x) {
-  if (!is_finite(x)) return std::numeric_limits<T>::quiet_NaN();
+  if (!(abs(x) < detail::kMaxTrigArg<T>)) return std::numeric_limits<T>::quiet_NaN();
   T r;
   switch (detail::reduce_pio2(x, r)) {
     case 0: return detail::cos_kernel(r);

@@ -21,7 +21,10 @@ class MppiController {
     cam_hat_ = cam_hat;
     initialized_ = false;
     configured_ = false;
-    if (!(cam_hat.fu > 0.0f) || !(cam_hat.fv > 0.0f)) return Status::kInvalidParameter;
+    const auto positive = [](float x) { return x > 0.0f && dmath::is_finite(x); };  // false for NaN
+    if (!positive(cam_hat.fu) || !positive(cam_hat.fv) || !dmath::is_finite(cam_hat.u0) ||
+        !dmath::is_finite(cam_hat.v0))
+      return Status::kInvalidParameter;
     const Status s = core_.configure(params, model);
     configured_ = s == Status::kOk;
     return s;
@@ -40,7 +43,9 @@ class MppiController {
   }
 
   /// One period: v_c [m/s, rad/s, camera frame]; zero on any error, the
-  /// core's fallback on kDeadlineOverrun (core.hpp).
+  /// core's fallback on kDeadlineOverrun (core.hpp). kInvalidDepth if the
+  /// model takes the depth estimate and it is not finite and positive (the
+  /// control loop then restarts the controller from the next good frame).
   template <class Executor>
   Status step(const FeatureFrame<float>& frame, Vec6<float>& v_c, Executor& executor,
               const Deadline& deadline = Deadline::none()) {
@@ -49,6 +54,8 @@ class MppiController {
     if (!initialized_) return Status::kNotInitialized;
     const Status s = validate_frame(frame);
     if (s != Status::kOk) return s;
+    if constexpr (ModelUsesDepthEstimate<Model>::value)
+      if (!depth_.valid()) return Status::kInvalidDepth;
     float x0[Model::kStateDim];
     core_.model().make_state(frame, depth_.Z, x0);
     last_uv_ = frame.uv;

@@ -76,7 +76,7 @@ struct Dvs3dModel {
   static constexpr int kJoint0 = kPointRows;  ///< index of q_0 in the state
   static constexpr int kStateDim = kJoint0 + JointLimitTerm::kRows;
 
-  float q_weight = 35.0f;  ///< Q = q_weight I12 [1/m^2]
+  float q_weight = 35.0f;  ///< Q = q_weight I12, a pure number: q1 and lambda are in m^2
   float p_star[3 * kNumPoints] = {};
   JointLimitTerm joints;  ///< the joint-limit term, off by default
   ImageTerm image;        ///< the image term, off by default

@@ -27,7 +27,7 @@ struct IbvsModel {
   static constexpr int kStateDim = kJoint0 + JointLimitTerm::kRows;
 
   InteractionCase l_case = InteractionCase::kCurrent;
-  float q_weight = 2.5f;   ///< Q = q_weight I8 [1/px^2]
+  float q_weight = 2.5f;   ///< Q = q_weight I8, a pure number: q1 and lambda are in px^2
   bool visibility = true;  ///< the 1e7 C1 term
   float visibility_cost = 1e7f;
   float z_max = std::numeric_limits<float>::infinity();  ///< C2 bound on every depth [m]
@@ -63,6 +63,7 @@ struct IbvsModel {
   }
 
   /// The rollout's start state: measured pixels and estimated depths.
+  static constexpr bool kUsesDepthEstimate = true;
   void make_state(const FeatureFrame<float>& f, const std::array<float, kNumPoints>& Z, float (&x)[kStateDim]) const {
     for (int i = 0; i < kNumPoints; ++i) {
       x[2 * i] = f.uv[i](0);

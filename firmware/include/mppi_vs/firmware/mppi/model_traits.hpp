@@ -13,6 +13,9 @@
 //   static constexpr bool kHasAncillary = true;
 //   template <int T> void ancillary_sequence(const float (&x0)[kStateDim], float dt,
 //                                            float (&u)[T][6]) const;
+// and, for a model whose state takes the controller's depth estimate
+// (make_state's Z), so that an unusable estimate refuses the step:
+//   static constexpr bool kUsesDepthEstimate = true;
 // and optionally the joints measured each period, for a joint-limit term
 // (joint_term.hpp):
 //   static constexpr bool kHasJointTerm = true;
@@ -34,6 +37,12 @@ template <class M, class = void>
 struct ModelHasAncillary : std::false_type {};
 template <class M>
 struct ModelHasAncillary<M, std::enable_if_t<M::kHasAncillary>> : std::true_type {};
+
+/// True for a model that declares kUsesDepthEstimate = true.
+template <class M, class = void>
+struct ModelUsesDepthEstimate : std::false_type {};
+template <class M>
+struct ModelUsesDepthEstimate<M, std::enable_if_t<M::kUsesDepthEstimate>> : std::true_type {};
 
 /// True for a model that declares kHasJointTerm = true.
 template <class M, class = void>

@@ -107,16 +107,28 @@ void cost_to_go(float (&c)[T][L]) {
 
 /// Fixed point with 2^-40 resolution for the exact sums. Every weight is at
 /// most 1 and every |du| below 100 x 5.8 (sigma <= 100 by validate(); the
-/// Box-Muller radius is below 5.8 as u1 >= 2^-24, gaussian.hpp), so for K <= 4096 the
-/// sum over all samples stays below 2^22, 2^62 in fixed point: no overflow
-/// in any order. The saturation at +-2^22 only guards against what
-/// validation missed; NaN maps to 0.
+/// Box-Muller radius is below 5.8 as u1 >= 2^-24, gaussian.hpp), so for
+/// K <= 4096 the perturbations' sum over all samples stays below 2^22, 2^62
+/// in fixed point: no saturation, so the same bits in any order. What that
+/// bound leaves out is a block's group term, weight_sum (M - U) (core.hpp),
+/// bounded only by the controls; so every value saturates at +-2^22 and
+/// every sum at the int64 limits (add_saturated): no overflow whatever
+/// validation missed. NaN maps to 0.
 inline std::int64_t to_fixed(float x) {
   constexpr float kScale = 0x1.0p40f;
   constexpr float kLimit = 0x1.0p22f;
   if (!(x == x)) return 0;  // NOLINT(misc-redundant-expression): the NaN test
   const float c = x > kLimit ? kLimit : (x < -kLimit ? -kLimit : x);
   return static_cast<std::int64_t>(c * kScale);
+}
+
+/// a + b, held at the int64 limits where it would overflow (an add and a
+/// branch not taken: the update's inner loop adds seven per block and step).
+inline std::int64_t add_saturated(std::int64_t a, std::int64_t b) {
+  std::int64_t s;
+  if (__builtin_add_overflow(a, b, &s))
+    return b > 0 ? std::numeric_limits<std::int64_t>::max() : std::numeric_limits<std::int64_t>::min();
+  return s;
 }
 
 /// The weighted sums of eq. 13, sum_k w_k du_{t,k} and sum_k w_k, in fixed
@@ -137,18 +149,18 @@ struct WeightedSums {
 
   /// Worker w adds one block's float sums at step t (its lanes summed in order).
   void add(int w, int t, float weight_sum, const float (&weighted_du)[6]) {
-    den[w][t] += to_fixed(weight_sum);
-    for (int j = 0; j < 6; ++j) num[w][t][j] += to_fixed(weighted_du[j]);
+    den[w][t] = add_saturated(den[w][t], to_fixed(weight_sum));
+    for (int j = 0; j < 6; ++j) num[w][t][j] = add_saturated(num[w][t][j], to_fixed(weighted_du[j]));
   }
 
   /// The update of step t, delta_j = sum w du / sum w over all workers [control
   /// units]; zero if no sample had weight.
   void delta(int t, float (&d)[6]) const {
     std::int64_t total = 0;
-    for (int w = 0; w < W; ++w) total += den[w][t];
+    for (int w = 0; w < W; ++w) total = add_saturated(total, den[w][t]);
     for (int j = 0; j < 6; ++j) {
       std::int64_t n = 0;
-      for (int w = 0; w < W; ++w) n += num[w][t][j];
+      for (int w = 0; w < W; ++w) n = add_saturated(n, num[w][t][j]);
       d[j] = total > 0 ? static_cast<float>(static_cast<double>(n) / static_cast<double>(total)) : 0.0f;
     }
   }
