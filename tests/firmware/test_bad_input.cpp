@@ -53,12 +53,14 @@ MppiParams bounded_params() {
 }
 
 // The rig: controller, ports and loop, and a sequence counter for frames.
-struct Rig {
-  Controller controller;
+template <class C>
+struct RigOf {
+  C controller;
   StepClock clock;
   platform::MailboxFeatureSensor<float> sensor;
   platform::LatchVelocityActuator<float> actuator;
-  Loop loop{controller, clock, sensor, actuator};
+  ControlLoop<float, C, StepClock, platform::MailboxFeatureSensor<float>, platform::LatchVelocityActuator<float>> loop{
+      controller, clock, sensor, actuator};
   std::uint32_t sequence = 0;
 
   FeatureFrame<float> good_frame() {
@@ -72,6 +74,7 @@ struct Rig {
     return loop.tick();
   }
 };
+using Rig = RigOf<Controller>;
 
 bool finite_within_bounds(const Vec6<float>& v) {
   for (int j = 0; j < 6; ++j)
@@ -210,33 +213,20 @@ TEST(BadInput, TheLoopNeverSendsANonFiniteCommand) {
     }
     void observe_applied_twist(const Vec6<float>&) {}
   };
-  using LyingLoop = ControlLoop<float, LyingController, StepClock, platform::MailboxFeatureSensor<float>,
-                                platform::LatchVelocityActuator<float>>;
-  LyingController controller;
-  StepClock clock;
-  platform::MailboxFeatureSensor<float> sensor;
-  platform::LatchVelocityActuator<float> actuator;
-  LyingLoop loop{controller, clock, sensor, actuator};
-  std::uint32_t sequence = 0;
-  const auto tick = [&] {
-    FeatureFrame<float> f = test::frame_at(kStart);
-    f.sequence = ++sequence;
-    f.stamp_ns = clock.t;
-    sensor.post(f);
-    return loop.tick();
-  };
+  RigOf<LyingController> rig;
+  const auto tick = [&rig] { return rig.tick_with(rig.good_frame()); };
   for (const Status s : {Status::kOk, Status::kDeadlineOverrun})
     for (const float bad : {kNaN, kInf, -kInf}) {
-      controller.command = Vec6<float>::Constant(0.01f);
-      controller.status = Status::kOk;
+      rig.controller.command = Vec6<float>::Constant(0.01f);
+      rig.controller.status = Status::kOk;
       ASSERT_EQ(tick().status, Status::kOk);
-      ASSERT_GT(actuator.last().norm(), 0.0f);
-      controller.command(3) = bad;
-      controller.status = s;
+      ASSERT_GT(rig.actuator.last().norm(), 0.0f);
+      rig.controller.command(3) = bad;
+      rig.controller.status = s;
       const LoopTick<float> t = tick();
       EXPECT_EQ(t.status, Status::kNonFiniteInput) << to_string(s) << " " << bad;
       EXPECT_EQ(t.command.norm(), 0.0f);
-      EXPECT_EQ(actuator.last().norm(), 0.0f);
+      EXPECT_EQ(rig.actuator.last().norm(), 0.0f);
     }
 }
 
