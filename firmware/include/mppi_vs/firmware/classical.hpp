@@ -35,8 +35,7 @@ inline Status validate_params(const ClassicalParams<T>& p) {
   const auto positive = [](T x) { return x > T(0) && dmath::is_finite(x); };  // false for NaN
   if (!positive(p.lambda) || !positive(p.dt) || !positive(p.v_max) || !positive(p.w_max))
     return Status::kInvalidParameter;
-  if (!positive(p.cam_hat.fu) || !positive(p.cam_hat.fv)) return Status::kInvalidParameter;
-  if (!dmath::is_finite(p.cam_hat.u0) || !dmath::is_finite(p.cam_hat.v0)) return Status::kInvalidParameter;
+  if (!p.cam_hat.valid()) return Status::kInvalidParameter;
   if (static_cast<int>(p.l_case) > 3) return Status::kInvalidParameter;
   return Status::kOk;
 }

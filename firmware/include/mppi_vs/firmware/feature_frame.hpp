@@ -24,17 +24,27 @@ struct FeatureFrame {
   static constexpr std::uint32_t kAllVisible = (1u << kNumPoints) - 1u;
 };
 
+namespace detail {
+// The four points' pixels and camera-frame points and a pose: every value
+// finite (kNonFiniteInput), every depth positive (kInvalidDepth).
+template <class T>
+inline Status validate_points_and_pose(const std::array<Vec2<T>, kNumPoints>& uv,
+                                       const std::array<Vec3<T>, kNumPoints>& cP, const Pose<T>& M) {
+  for (int i = 0; i < kNumPoints; ++i) {
+    if (!all_finite(uv[i]) || !all_finite(cP[i])) return Status::kNonFiniteInput;
+    if (!(cP[i](2) > T(0))) return Status::kInvalidDepth;
+  }
+  if (!all_finite(M.R) || !all_finite(M.t)) return Status::kNonFiniteInput;
+  return Status::kOk;
+}
+}  // namespace detail
+
 /// Checks that a frame can be used: all points tracked, every value finite,
 /// depths positive.
 template <class T>
 inline Status validate_frame(const FeatureFrame<T>& f) {
   if ((f.visible_mask & FeatureFrame<T>::kAllVisible) != FeatureFrame<T>::kAllVisible) return Status::kFeatureLost;
-  for (int i = 0; i < kNumPoints; ++i) {
-    if (!all_finite(f.uv[i]) || !all_finite(f.cP[i])) return Status::kNonFiniteInput;
-    if (!(f.cP[i](2) > T(0))) return Status::kInvalidDepth;
-  }
-  if (!all_finite(f.cMo.R) || !all_finite(f.cMo.t)) return Status::kNonFiniteInput;
-  return Status::kOk;
+  return detail::validate_points_and_pose(f.uv, f.cP, f.cMo);
 }
 
 /// The desired features s*, in the three representations the schemes use.
@@ -49,12 +59,7 @@ struct VisualTarget {
 /// positive; kNonFiniteInput or kInvalidDepth otherwise.
 template <class T>
 inline Status validate_target(const VisualTarget<T>& t) {
-  for (int i = 0; i < kNumPoints; ++i) {
-    if (!all_finite(t.uv[i]) || !all_finite(t.cP[i])) return Status::kNonFiniteInput;
-    if (!(t.cP[i](2) > T(0))) return Status::kInvalidDepth;
-  }
-  if (!all_finite(t.cdMo.R) || !all_finite(t.cdMo.t)) return Status::kNonFiniteInput;
-  return Status::kOk;
+  return detail::validate_points_and_pose(t.uv, t.cP, t.cdMo);
 }
 
 /// Target seen from the desired camera pose oMcd through the camera cam

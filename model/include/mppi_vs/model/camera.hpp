@@ -16,6 +16,10 @@ struct CameraIntrinsics {
   T width = T(640);
   T height = T(480);
 
+  /// Focal lengths positive and all of Gamma finite: what the laws and the
+  /// depth propagation divide by and subtract.
+  bool valid() const { return fu > T(0) && fv > T(0) && all_finite(Vec2<T>(fu, fv)) && all_finite(Vec2<T>(u0, v0)); }
+
   /// The paper's camera: 640 x 480 px, f = 8.4 mm, fu = fv = 840 px.
   static CameraIntrinsics paper() { return CameraIntrinsics{}; }
 

@@ -21,10 +21,7 @@ class MppiController {
     cam_hat_ = cam_hat;
     initialized_ = false;
     configured_ = false;
-    const auto positive = [](float x) { return x > 0.0f && dmath::is_finite(x); };  // false for NaN
-    if (!positive(cam_hat.fu) || !positive(cam_hat.fv) || !dmath::is_finite(cam_hat.u0) ||
-        !dmath::is_finite(cam_hat.v0))
-      return Status::kInvalidParameter;
+    if (!cam_hat.valid()) return Status::kInvalidParameter;
     const Status s = core_.configure(params, model);
     configured_ = s == Status::kOk;
     return s;
