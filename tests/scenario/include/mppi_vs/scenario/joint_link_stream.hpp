@@ -103,11 +103,11 @@ inline BoardOutputCheck check_board_output(const std::uint8_t* p, std::size_t si
     const std::uint8_t* f = p + at;
     if (f[0] != jl::kSync0 || f[1] != jl::kSync1 || f[2] != (command ? jl::kTypeCommand : jl::kTypeRequest))
       return fail("not the expected frame type");
-    if (jl::crc16(f + 2, len - 4) != jl::detail::get_u16(f + len - 2)) return fail("bad CRC");
-    if (jl::detail::get_u16(f + 3) != seq) return fail("out of sequence");
+    if (jl::crc16(f + 2, len - 4) != platform::link::detail::get_u16(f + len - 2)) return fail("bad CRC");
+    if (platform::link::detail::get_u16(f + 3) != seq) return fail("out of sequence");
     if (command) {
       float v[6];
-      for (int i = 0; i < 6; ++i) v[i] = jl::detail::get_le<float>(f + jl::kHeaderBytes + 4 * i);
+      for (int i = 0; i < 6; ++i) v[i] = platform::link::detail::get_le<float>(f + jl::kHeaderBytes + 4 * i);
       hash.add(v, sizeof v);
       ++c.commands;
     } else {
