@@ -1,5 +1,5 @@
 // The joint link's cost per period on the board's side: decoding one answer
-// (55 bytes, CRC-16 at its end), one period of the encoder port (poll the
+// (79 bytes, CRC-16 at its end), one period of the encoder port (poll the
 // answer, send the next request) and sending one command (31 bytes) over a
 // UART that costs nothing.
 #include <benchmark/benchmark.h>
@@ -19,7 +19,7 @@ Vec6<double> joints() { return (Vec6<double>() << 0.31, -0.12, 0.05, 1.2, -0.4, 
 
 void BM_JointLinkDecodeAnswer(benchmark::State& state) {
   std::uint8_t f[jl::kAnswerBytes];
-  jl::encode_answer(5, joints(), f);
+  jl::encode_answer(5, joints(), jl::no_odometry(), f);
   jl::AnswerDecoder d;
   for (auto _ : state) {
     int answers = 0;
@@ -38,7 +38,7 @@ struct ReplayUart {
   ReplayUart() : answers(65536u * jl::kAnswerBytes) {
     for (unsigned k = 0; k < 65536u; ++k) {
       std::uint8_t f[jl::kAnswerBytes];
-      jl::encode_answer(static_cast<std::uint16_t>(k), joints(), f);
+      jl::encode_answer(static_cast<std::uint16_t>(k), joints(), jl::no_odometry(), f);
       std::copy(f, f + jl::kAnswerBytes, answers.begin() + static_cast<std::ptrdiff_t>(k) * jl::kAnswerBytes);
     }
   }

@@ -30,7 +30,7 @@ using namespace mppi_vs;
 
 // The RX ring holds the whole stream: QEMU hands the UART the stream's next
 // byte as soon as the interrupt handler has taken the last one, so all of
-// it (3,520 bytes) arrives during the first periods, not one answer after
+// it (5,008 bytes) arrives during the first periods, not one answer after
 // each request as from a real joint controller. A board needs two periods'
 // worth, 512 bytes (IrqCmsdkUart). MPPI_VS_JOINT_LINK_RX_RING overrides it,
 // to see the image fail with a ring too small for the stream.

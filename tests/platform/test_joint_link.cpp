@@ -26,7 +26,7 @@ Vec6<double> some_joints() { return (Vec6<double>() << 0.31, -0.12, 0.05, 1.2, -
 
 std::vector<std::uint8_t> answer(std::uint16_t seq, const Vec6<double>& q) {
   std::uint8_t f[jl::kAnswerBytes];
-  jl::encode_answer(seq, q, f);
+  jl::encode_answer(seq, q, jl::no_odometry(), f);
   return {f, f + jl::kAnswerBytes};
 }
 
@@ -75,7 +75,7 @@ TEST(JointLink, FramesHaveTheDocumentedLayout) {
   EXPECT_EQ(req[5] | (req[6] << 8), jl::crc16(req + 2, 3));
   // 1.0 is 0x3FF0000000000000: little-endian, its last byte 0x3F.
   const auto f = answer(7, Vec6<double>::Constant(1.0));
-  ASSERT_EQ(f.size(), 55u);
+  ASSERT_EQ(f.size(), 79u);
   EXPECT_EQ(f[2], 0x81);
   EXPECT_EQ(f[3], 7);
   EXPECT_EQ(f[4], 0);
@@ -84,7 +84,53 @@ TEST(JointLink, FramesHaveTheDocumentedLayout) {
     EXPECT_EQ(f[5 + 8 * i + 6], 0xF0);
     EXPECT_EQ(f[5 + 8 * i + 7], 0x3F);
   }
-  EXPECT_EQ(f[53] | (f[54] << 8), jl::crc16(f.data() + 2, 51));
+  // The executed twist after the joints: NaN (no odometry) is 0x7FC00000.
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_EQ(f[53 + 4 * i + 2], 0xC0);
+    EXPECT_EQ(f[53 + 4 * i + 3], 0x7F);
+  }
+  EXPECT_EQ(f[77] | (f[78] << 8), jl::crc16(f.data() + 2, 75));
+  // The report: status byte, then the compute time, little-endian.
+  std::uint8_t rep[jl::kReportBytes];
+  jl::encode_report(0xBEEF, 17, 0x01020304u, rep);
+  const std::uint8_t rep_head[] = {0xA5, 0x5A, 0x03, 0xEF, 0xBE, 17, 0x04, 0x03, 0x02, 0x01};
+  EXPECT_EQ(std::memcmp(rep, rep_head, 10), 0);
+  EXPECT_EQ(rep[10] | (rep[11] << 8), jl::crc16(rep + 2, 8));
+  jl::ReportDecoder d;
+  jl::ReportDecoder::Event e = jl::ReportDecoder::Event::kNone;
+  for (const std::uint8_t b : rep) e = d.feed(b);
+  ASSERT_EQ(e, jl::ReportDecoder::Event::kFrame);
+  EXPECT_EQ(d.sequence(), 0xBEEF);
+  EXPECT_EQ(d.status(), 17);
+  EXPECT_EQ(d.compute_ns(), 0x01020304u);
+}
+
+// The executed twist arrives with its exact bits; the encoder port offers
+// it only for the outstanding request's answer and only if every component
+// is finite (a joint controller without odometry sends NaN).
+TEST(JointLink, TheExecutedTwistIsOfferedOnlyWhenTheAnswerHasOne) {
+  const Vec6<float> v = (Vec6<float>() << 0.01f, -0.0f, 1e-40f, -0.2f, 0.7f, 3.0e-3f).finished();
+  FakeUart uart;
+  platform::LinkJointEncoder<FakeUart> enc(uart);
+  enc.start();
+  Vec6<float> got = Vec6<float>::Zero();
+  EXPECT_FALSE(enc.executed_twist(got));  // no answer yet
+  std::uint8_t f[jl::kAnswerBytes];
+  jl::encode_answer(0, some_joints(), v, f);
+  uart.queue(f, jl::kAnswerBytes);
+  enc.poll();
+  ASSERT_TRUE(enc.executed_twist(got));
+  EXPECT_EQ(std::memcmp(got.data(), v.data(), sizeof(float) * 6), 0);
+  Vec6<double> q;
+  ASSERT_TRUE(enc.read(q));
+  EXPECT_FALSE(enc.executed_twist(got));  // the next request has no answer yet
+  Vec6<float> one_nan = v;
+  one_nan(3) = std::numeric_limits<float>::quiet_NaN();
+  jl::encode_answer(1, some_joints(), one_nan, f);
+  uart.queue(f, jl::kAnswerBytes);
+  enc.poll();
+  EXPECT_TRUE(enc.answered());
+  EXPECT_FALSE(enc.executed_twist(got));
 }
 
 // The joints arrive with their exact bits, also values the controller will
@@ -175,11 +221,11 @@ TEST(LinkJointEncoder, ReadsTheAnswerToTheOutstandingRequestOnly) {
 // those belong to the next period.
 TEST(LinkJointEncoder, PollIsBoundedAndStopsAtTheAnswer) {
   FakeUart uart;
-  platform::LinkJointEncoder<FakeUart, 64> enc(uart);
+  platform::LinkJointEncoder<FakeUart, 128> enc(uart);
   enc.start();
   uart.rx.assign(1000, 0x55);
   enc.poll();
-  EXPECT_EQ(uart.next, 64u);
+  EXPECT_EQ(uart.next, 128u);
   uart.rx.clear();
   uart.next = 0;
   const auto a0 = answer(0, some_joints()), a1 = answer(1, some_joints());
@@ -207,11 +253,11 @@ TEST(JointLinkScenario, StreamThroughThePortGivesTheConstantReadingCommands) {
   }
   ASSERT_EQ(corrupted + truncated, 13u);
   // Dropped: the noise (8 bytes), each truncated header (5) and each
-  // corrupted copy (55); every byte read is either dropped or in a good
+  // corrupted copy (79); every byte read is either dropped or in a good
   // frame, so this checks that no byte went unaccounted for. A frame start
   // inside a rejected frame would show in the bad-CRC count instead.
-  const std::uint32_t dropped = 8 * noisy + 5 * truncated + 55 * corrupted;
-  ASSERT_EQ(dropped, 495u);
+  const std::uint32_t dropped = 8 * noisy + 5 * truncated + 79 * corrupted;
+  ASSERT_EQ(dropped, 663u);
 
   const Vec6<double> q_ref = scenario::joint_term_reading();
   FakeUart uart;

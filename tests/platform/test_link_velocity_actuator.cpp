@@ -89,7 +89,7 @@ TEST(JointLink, CommandDecoderTakesOnlyCommandsWithTheirBits) {
   std::vector<std::uint8_t> bytes = request(4);
   append(bytes, command(65535, some_twist()));
   std::uint8_t a[jl::kAnswerBytes];
-  jl::encode_answer(4, Vec6<double>::Constant(0.25), a);
+  jl::encode_answer(4, Vec6<double>::Constant(0.25), jl::no_odometry(), a);
   bytes.insert(bytes.end(), a, a + jl::kAnswerBytes);
   append(bytes, command(0, odd));
   jl::CommandDecoder d;
@@ -236,7 +236,7 @@ TEST(BoardOutput, TheControlLoopSendsZeroInAPeriodWithoutAGoodAnswer) {
   act.start();
   for (int k = 0; k < 3; ++k) {
     std::uint8_t a[jl::kAnswerBytes];
-    jl::encode_answer(static_cast<std::uint16_t>(k), scenario::joint_term_reading(), a);
+    jl::encode_answer(static_cast<std::uint16_t>(k), scenario::joint_term_reading(), jl::no_odometry(), a);
     if (k == 1) a[20] ^= 0x10;
     uart.queue(a, jl::kAnswerBytes);
     sensor.post(scenario::frame_of(kTask113[k], static_cast<std::uint32_t>(k + 1)));

@@ -33,7 +33,7 @@ inline void put_u16(std::uint8_t* p, std::uint16_t v) {
   p[1] = static_cast<std::uint8_t>(v >> 8);
 }
 inline std::uint16_t get_u16(const std::uint8_t* p) { return static_cast<std::uint16_t>(p[0] | (p[1] << 8)); }
-// The unsigned integer with a float type's size, to move its bits.
+// The unsigned integer with a value type's size, to move its bits.
 template <class T>
 struct BitsOf;
 template <>
@@ -42,6 +42,14 @@ struct BitsOf<float> {
 };
 template <>
 struct BitsOf<double> {
+  using type = std::uint64_t;
+};
+template <>
+struct BitsOf<std::uint32_t> {
+  using type = std::uint32_t;
+};
+template <>
+struct BitsOf<std::uint64_t> {
   using type = std::uint64_t;
 };
 /// v's IEEE-754 bits at p, little-endian.

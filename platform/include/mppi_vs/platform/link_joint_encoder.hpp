@@ -57,11 +57,20 @@ class LinkJointEncoder {
         continue;
       }
       answer_ = decoder_.joints();
+      executed_ = decoder_.executed_twist();
       answered_ = true;
     }
   }
   /// Whether the outstanding request has its answer.
   bool answered() const { return answered_; }
+  /// The twist [m/s, rad/s] that the answer to the outstanding request
+  /// reports as executed; false if it has not come, or the joint controller
+  /// has no odometry (a component not finite).
+  bool executed_twist(Vec6<float>& v) const {
+    if (!answered_ || !executed_.allFinite()) return false;
+    v = executed_;
+    return true;
+  }
 
   /// The JointEncoder port: the joints [m, rad] of the answer to the last
   /// request, false if it has not come (a timeout); then the next request.
@@ -96,6 +105,7 @@ class LinkJointEncoder {
   joint_link::AnswerDecoder decoder_;
   JointLinkStats stats_;
   Vec6<double> answer_ = Vec6<double>::Zero();
+  Vec6<float> executed_ = Vec6<float>::Zero();
   std::uint16_t seq_ = 0;
   bool answered_ = false;
 };

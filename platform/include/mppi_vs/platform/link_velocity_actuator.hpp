@@ -4,8 +4,10 @@
 // float bits and can tell a lost command by a gap in the numbers (what it
 // does then, hold or stop, is its own watchdog's business).
 //
-// The link carries no report of what the robot executed, so applied() is
-// the last command sent, as ports.hpp allows.
+// applied() is the last command sent, as ports.hpp allows for a robot
+// without feedback; OdometryLinkActuator below takes the joint controller's
+// odometry from the joint answers instead. report() sends the loop's status
+// and compute time for the last command.
 //
 // Byte port: as LinkJointEncoder's (write all n bytes or none, never wait);
 // the two ports may share one, from the same thread.
@@ -13,6 +15,7 @@
 
 #include <cstdint>
 
+#include "mppi_vs/firmware/status.hpp"
 #include "mppi_vs/platform/joint_link.hpp"
 
 namespace mppi_vs::platform {
@@ -22,6 +25,8 @@ struct CommandLinkStats {
   std::uint32_t sent = 0;        ///< command frames queued whole on the byte port
   std::uint32_t dropped = 0;     ///< command frames the byte port refused (not sent)
   std::uint32_t non_finite = 0;  ///< commands with a NaN or inf, sent as zero instead
+  std::uint32_t reports = 0;     ///< report frames queued whole
+  std::uint32_t reports_dropped = 0;
 };
 
 template <class Uart>
@@ -51,6 +56,18 @@ class LinkVelocityActuator {
     else
       ++stats_.dropped;
   }
+  /// After send(): the control loop's status for that command and the
+  /// step's compute time [ns] (saturated at 2^32 - 1 ns), in a report frame
+  /// with the command's number.
+  void report(Status status, std::uint64_t compute_ns) {
+    std::uint8_t f[joint_link::kReportBytes];
+    const auto ns = static_cast<std::uint32_t>(compute_ns > 0xFFFFFFFFu ? 0xFFFFFFFFu : compute_ns);
+    joint_link::encode_report(static_cast<std::uint16_t>(seq_ - 1u), static_cast<std::uint8_t>(status), ns, f);
+    if (uart_.write(f, joint_link::kReportBytes))
+      ++stats_.reports;
+    else
+      ++stats_.reports_dropped;
+  }
   /// The twist executed over the last period: the last command (no feedback).
   Vec6<float> applied() const { return last_; }
   /// The last command put on the line (zero for a non-finite one).
@@ -63,6 +80,30 @@ class LinkVelocityActuator {
   CommandLinkStats stats_;
   Vec6<float> last_ = Vec6<float>::Zero();
   std::uint16_t seq_ = 0;
+};
+
+/// The VelocityActuator port over the joint link for a joint controller
+/// with odometry: applied() is the twist that the answer to the outstanding
+/// joint request reports as executed (LinkJointEncoder::executed_twist),
+/// else the last command. The control loop asks for it before it reads the
+/// joints, so the caller polls the encoder until the answer is in first.
+template <class Uart, class Encoder>
+class OdometryLinkActuator {
+ public:
+  OdometryLinkActuator(Uart& uart, const Encoder& encoder) : link_(uart), encoder_(encoder) {}
+  void start() { link_.start(); }
+  void send(const Vec6<float>& v) { link_.send(v); }
+  void report(Status status, std::uint64_t compute_ns) { link_.report(status, compute_ns); }
+  Vec6<float> applied() const {
+    Vec6<float> v;
+    return encoder_.executed_twist(v) ? v : link_.applied();
+  }
+  const Vec6<float>& last() const { return link_.last(); }
+  const CommandLinkStats& stats() const { return link_.stats(); }
+
+ private:
+  LinkVelocityActuator<Uart> link_;
+  const Encoder& encoder_;
 };
 
 }  // namespace mppi_vs::platform

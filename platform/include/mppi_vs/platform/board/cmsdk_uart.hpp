@@ -1,6 +1,6 @@
 // Board UART: the ARM CMSDK APB UART of the MPS2 boards (QEMU's mps2-an500
 // has five; UART0 is QEMU's first -serial, its RX interrupt is IRQ 0 and its
-// TX interrupt IRQ 1). The UART holds one byte each way: at 115200 baud a
+// TX interrupt IRQ 1; UART1 the second, IRQs 2 and 3). The UART holds one byte each way: at 115200 baud a
 // byte comes every 87 us, far more often than a 20 ms control period reads.
 // So the byte port the link uses (read_byte / write) is IrqCmsdkUart, which
 // moves the bytes between the UART and two rings in its interrupt handler;
@@ -38,8 +38,8 @@ struct Nvic {
 };
 
 namespace cmsdk {
-inline constexpr std::uintptr_t kUart0 = 0x40004000u;
-inline constexpr std::uint32_t kUart0RxIrq = 0, kUart0TxIrq = 1;
+inline constexpr std::uintptr_t kUart0 = 0x40004000u, kUart1 = 0x40005000u;
+inline constexpr std::uint32_t kUart0RxIrq = 0, kUart0TxIrq = 1, kUart1RxIrq = 2, kUart1TxIrq = 3;
 inline constexpr std::uint32_t kPeripheralClockHz = 25000000u;  ///< mps2 APB clock
 // Register offsets and bits (ARM CMSDK APB UART, DDI 0479).
 inline constexpr std::uintptr_t kData = 0x00u, kState = 0x04u, kCtrl = 0x08u, kIntClear = 0x0Cu, kBaudDiv = 0x10u;
@@ -90,7 +90,7 @@ class CmsdkUart {
 /// reads: on a board two periods of the line (230 bytes each at 115200 baud
 /// and 20 ms, since poll() leaves the bytes after an answer for the next
 /// period), so 512. kTxBytes - 1 must hold what one period sends: the
-/// joint link's request and command, 38 bytes (joint_link.hpp).
+/// joint link's request, command and report, 50 bytes (joint_link.hpp).
 template <std::uint32_t kRxBytes, std::uint32_t kTxBytes = 64, class Regs = Mmio, class Irq = Nvic>
 class IrqCmsdkUart {
  public:

@@ -53,17 +53,17 @@ JointLinkFaults write_joint_link_answers(int n, const Vec6<double>& q, Emit&& em
       ++faults.bad_crc;
     }
     if (corrupt) {
-      jl::encode_answer(seq, q, f);
+      jl::encode_answer(seq, q, jl::no_odometry(), f);
       f[5 + k % 48] = static_cast<std::uint8_t>(f[5 + k % 48] ^ (1u << (k % 8)));
       put(f, jl::kAnswerBytes);
       ++faults.bad_crc;
     }
     if (k % 11 == 3) {
-      jl::encode_answer(static_cast<std::uint16_t>(k - 1), q, f);
+      jl::encode_answer(static_cast<std::uint16_t>(k - 1), q, jl::no_odometry(), f);
       put(f, jl::kAnswerBytes);
       ++faults.stale;
     }
-    jl::encode_answer(seq, q, f);
+    jl::encode_answer(seq, q, jl::no_odometry(), f);
     put(f, jl::kAnswerBytes);
   }
   return faults;
