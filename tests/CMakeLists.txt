@@ -28,6 +28,7 @@ target_link_libraries(test_firmware PRIVATE mppi_vs_platform)
 target_link_libraries(test_firmware PRIVATE mppi_vs_firmware)
 
 mppi_vs_add_test(test_platform platform/test_scenario.cpp platform/test_joint_link.cpp platform/test_link_velocity_actuator.cpp
+  platform/test_feature_link.cpp
   platform/test_byte_ring.cpp
   platform/test_cmsdk_uart.cpp)
 target_link_libraries(test_platform PRIVATE mppi_vs_platform mppi_vs_scenario)
