@@ -42,6 +42,12 @@ mppi_vs_add_image(mppi_vs_image_sweep mps2_an500_full.ld MPPI_VS_IMAGE_SWEEP)
 # Joints over UART0 (interrupt-driven); it needs the joint controller's byte
 # stream, which the host build writes (board.joint_link_over_uart below).
 mppi_vs_build_image(mppi_vs_image_joint_link joint_link_image.cpp mps2_an500_budget.ld)
+# The product: the board configuration's control loop on its own ports
+# (features over UART1, joints and commands over UART0); the host drives it
+# in lockstep (mppi_vs_sim --board, docs/targets.md).
+mppi_vs_build_image(mppi_vs_image_board board_image.cpp mps2_an500_budget.ld)
+# The same with a 4 ms budget, below its step's 8.8 ms: every step overruns (board.in_the_loop_deadline_fallback).
+mppi_vs_build_image(mppi_vs_image_board_tight board_image.cpp mps2_an500_budget.ld MPPI_VS_BOARD_BUDGET_NS=4000000)
 
 # The proof works: an object that calls malloc must not link with the same flags.
 add_executable(no_heap_canary EXCLUDE_FROM_ALL no_heap_canary.cpp $<TARGET_OBJECTS:mppi_vs_board_startup>)
@@ -55,7 +61,8 @@ add_test(NAME board.images_reference_no_allocator
                  $<TARGET_FILE:mppi_vs_image_embedded> $<TARGET_FILE:mppi_vs_image_paper>
                  $<TARGET_FILE:mppi_vs_image_joint_term> $<TARGET_FILE:mppi_vs_image_default>
                  $<TARGET_FILE:mppi_vs_image_k100> $<TARGET_FILE:mppi_vs_image_sweep>
-                 $<TARGET_FILE:mppi_vs_image_joint_link>)
+                 $<TARGET_FILE:mppi_vs_image_joint_link> $<TARGET_FILE:mppi_vs_image_board>
+                 $<TARGET_FILE:mppi_vs_image_board_tight>)
 
 # The cross-target check: needs the host-release, aarch64 and m7 preset builds.
 option(MPPI_VS_CROSS_HASH_CHECK "Compare the command hashes of the x86-64, aarch64 and M7 builds" OFF)
@@ -69,4 +76,17 @@ if(MPPI_VS_CROSS_HASH_CHECK)
                    $<TARGET_FILE:mppi_vs_image_joint_link> ${CMAKE_CURRENT_BINARY_DIR}/joint_link)
   set_tests_properties(board.joint_link_over_uart PROPERTIES PASS_REGULAR_EXPRESSION "BOARD_OUTPUT_OK"
                         FAIL_REGULAR_EXPRESSION "MISMATCH;FAULT;status=([^o]|o[^k])")
+  # The board in the loop: the product image servoing the host's simulated
+  # Afma6 through its links, with the host's command bits, on task #113 and
+  # three campaign poses; and its deadline fallback.
+  set(sim ${PROJECT_SOURCE_DIR}/build/host-release/sim_host/mppi_vs_sim)
+  set(poses ${PROJECT_SOURCE_DIR}/sim_host/data/campaign/poses.csv)
+  add_test(NAME board.in_the_loop_identical_to_the_host
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_board_in_the_loop.sh identical ${sim}
+                   $<TARGET_FILE:mppi_vs_image_board> ${poses} 113 1 2 3)
+  add_test(NAME board.in_the_loop_deadline_fallback
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_board_in_the_loop.sh deadline ${sim}
+                   $<TARGET_FILE:mppi_vs_image_board_tight> ${poses} 113)
+  set_tests_properties(board.in_the_loop_identical_to_the_host board.in_the_loop_deadline_fallback PROPERTIES
+                       PASS_REGULAR_EXPRESSION "BOARD_IN_THE_LOOP_OK" FAIL_REGULAR_EXPRESSION "MISMATCH;FAULT")
 endif()

@@ -77,14 +77,6 @@ std::uint32_t stack_high_water(std::uint32_t stack_top) {
   return stack_top - static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(p));
 }
 
-// Ticks per instruction, from a loop of known length (2 instructions an iteration).
-double ticks_per_instruction(platform::SysTickClock& clock) {
-  constexpr std::uint32_t kIter = 1u << 20;
-  const std::uint64_t t0 = clock.now_ticks();
-  std::uint32_t n = kIter;
-  __asm__ volatile("1: subs %0, %0, #1\n bne 1b" : "+r"(n) : : "cc");
-  return static_cast<double>(clock.now_ticks() - t0) / (2.0 * kIter);
-}
 }  // namespace
 
 extern "C" std::uint32_t __stack;
@@ -106,7 +98,7 @@ int main() {
   paint_stack();
   platform::SysTickClock clock;
   clock.start();
-  const double tpi = ticks_per_instruction(clock);
+  const double tpi = platform::ticks_per_instruction(clock);
   const double instr_per_tick = tpi > 0.0 ? 1.0 / tpi : 0.0;
   int failed = 0;
   for (int i = 0; i < scenario::kSweepSchemes; ++i) {
@@ -135,7 +127,7 @@ int main() {
   paint_stack();
   platform::SysTickClock clock;
   clock.start();
-  const double tpi = ticks_per_instruction(clock);
+  const double tpi = platform::ticks_per_instruction(clock);
 #if defined(MPPI_VS_IMAGE_DEFAULT) || defined(MPPI_VS_IMAGE_K100)
   const Status configured = scenario::configure_ibvs_default(g_controller, kTask113Target);
 #else

@@ -27,10 +27,11 @@ void unused_handler() { fault("unexpected interrupt"); }
 using Handler = void (*)();
 }  // namespace
 
-// The UART0 interrupts (IRQ 0 RX, IRQ 1 TX): an image that enables them
-// defines this handler; otherwise they are unexpected.
+// The UART0 interrupts (IRQ 0 RX, IRQ 1 TX) and UART1's (IRQs 2 and 3): an
+// image that enables them defines the handler; otherwise they are unexpected.
 extern "C" void mppi_vs_default_irq() { fault("unexpected interrupt"); }
 extern "C" void mppi_vs_uart0_irq() __attribute__((weak, alias("mppi_vs_default_irq")));
+extern "C" void mppi_vs_uart1_irq() __attribute__((weak, alias("mppi_vs_default_irq")));
 
 // Placed first in flash by picolibc's linker script (.data.init.enter).
 // clang-format off
@@ -45,8 +46,10 @@ extern "C" __attribute__((section(".data.init.enter"), used)) const Handler __in
     unused_handler,     // SysTick (never enabled as an interrupt)
     mppi_vs_uart0_irq,  // IRQ 0: UART0 RX
     mppi_vs_uart0_irq,  // IRQ 1: UART0 TX
-    // IRQ 2..31 (the rest of the mps2's lines): unexpected.
-    unused_handler, unused_handler, unused_handler, unused_handler, unused_handler, unused_handler,
+    mppi_vs_uart1_irq,  // IRQ 2: UART1 RX
+    mppi_vs_uart1_irq,  // IRQ 3: UART1 TX
+    // IRQ 4..31 (the rest of the mps2's lines): unexpected.
+    unused_handler, unused_handler, unused_handler, unused_handler,
     unused_handler, unused_handler, unused_handler, unused_handler, unused_handler, unused_handler,
     unused_handler, unused_handler, unused_handler, unused_handler, unused_handler, unused_handler,
     unused_handler, unused_handler, unused_handler, unused_handler, unused_handler, unused_handler,

@@ -33,4 +33,14 @@ class SysTickClock {
   std::uint64_t high_ = 0;
 };
 
+/// SysTick ticks per instruction, from a loop of known length (2
+/// instructions an iteration): 1/40 under QEMU -icount shift=0.
+inline double ticks_per_instruction(SysTickClock& clock) {
+  constexpr std::uint32_t kIter = 1u << 20;
+  const std::uint64_t t0 = clock.now_ticks();
+  std::uint32_t n = kIter;
+  __asm__ volatile("1: subs %0, %0, #1\n bne 1b" : "+r"(n) : : "cc");
+  return static_cast<double>(clock.now_ticks() - t0) / (2.0 * kIter);
+}
+
 }  // namespace mppi_vs::platform

@@ -51,18 +51,24 @@ inline VisualTarget<float> target_of(const Target& t) {
 /// with joint_term, the joint-limit term on the legacy Afma6 limits less
 /// 0.02 m / rad.
 template <class Controller>
-Status configure_ibvs_case0(Controller& c, const Target& target, bool joint_term = false,
+Status configure_ibvs_case0(Controller& c, const VisualTarget<float>& target, bool joint_term = false,
                             const mppi::MppiParams& params = mppi::paper_params()) {
   const auto cam = CameraIntrinsics<float>::paper();
-  mppi::IbvsModel m = mppi::make_ibvs_model(target_of(target), cam, InteractionCase::kCurrent);
+  mppi::IbvsModel m = mppi::make_ibvs_model(target, cam, InteractionCase::kCurrent);
   m.joints.enabled = joint_term;
   m.joints.set_bounds(afma6::JointLimits<double>::legacy(), 0.02);
   return c.configure(params, m, cam);
 }
+/// The same with a recorded target.
+template <class Controller>
+Status configure_ibvs_case0(Controller& c, const Target& target, bool joint_term = false,
+                            const mppi::MppiParams& params = mppi::paper_params()) {
+  return configure_ibvs_case0(c, target_of(target), joint_term, params);
+}
 
 /// The board's configuration: the default profile with the joint-limit term.
-template <class Controller>
-Status configure_ibvs_default(Controller& c, const Target& target) {
+template <class Controller, class AnyTarget>
+Status configure_ibvs_default(Controller& c, const AnyTarget& target) {
   return configure_ibvs_case0(c, target, true, mppi::MppiParams{});
 }
 

@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# The board in the loop (mppi_vs_sim --board, docs/targets.md), as tests:
+#   run_board_in_the_loop.sh identical SIM IMAGE POSES_FILE ID...
+#     each pose (poses.csv ids; 113 is the paper's task #113) for 6 s (300
+#     periods) on the board image under QEMU and on the host: every period's
+#     command bits and status and the summary must be identical
+#     (--compare-host prints IDENTICAL, else the first differing period).
+#   run_board_in_the_loop.sh deadline SIM TIGHT_IMAGE POSES_FILE ID
+#     the image built with a budget below its step's time, for 2 s: every
+#     step overruns, the loop serves the fallback (the plan of the last
+#     finished step: none has finished, so zero) for five periods, then
+#     commands zero; every period's kDeadlineOverrun reaches the host in the
+#     reports, the episode completes, and no command moves the robot.
+# Prints BOARD_IN_THE_LOOP_OK when every check holds.
+set -euo pipefail
+mode=$1 sim=$2 image=$3 poses=$4
+shift 4
+[ -x "$sim" ] || { echo "needs the host-release build: $sim not found"; exit 1; }
+task=(--scheme mppi-ibvs --case 0 --samples 64 --horizon 56)
+pose_of() {
+  local p
+  p=$(awk -F, -v id="$1" '$1 == id { print $2, $3, $4, $5, $6, $7 }' "$poses")
+  [ -n "$p" ] || { echo "pose $1 not in $poses" >&2; exit 1; }
+  echo "$p"
+}
+field() { grep -o "\"$1\":[^,}]*" <<<"$2" | head -1 | cut -d: -f2; }
+case $mode in
+  identical)
+    for id in "$@"; do
+      # shellcheck disable=SC2046  # the six numbers of the pose
+      verdict=$("$sim" "${task[@]}" --init $(pose_of "$id") --duration 6 --board "$image" --compare-host 2>&1 >/dev/null) ||
+        { echo "pose $id: $verdict"; exit 1; }
+      echo "pose $id: $verdict"
+      grep -q "^IDENTICAL: 300 periods" <<<"$verdict" || exit 1
+    done ;;
+  deadline)
+    id=$1
+    # shellcheck disable=SC2046
+    board=$("$sim" "${task[@]}" --init $(pose_of "$id") --duration 2 --board "$image")
+    echo "board: $board"
+    overruns=$(field overruns "$board") faulted=$(field faulted_steps "$board") steps=$(field steps "$board")
+    [ "$steps" -eq 100 ] || { echo "the episode did not complete"; exit 1; }
+    [ "$overruns" -eq 100 ] || { echo "$overruns of 100 overruns reached the host"; exit 1; }
+    [ "$faulted" -eq 100 ] || { echo "the overruns' statuses are not in the summary"; exit 1; }
+    [ "$(field commands_finite "$board")" = true ] || { echo "a command was not finite"; exit 1; }
+    [ "$(field max_abs_v "$board")" = 0.0 ] && [ "$(field max_abs_w "$board")" = 0.0 ] ||
+      { echo "a command moved the robot"; exit 1; }
+    echo "overruns=$overruns faulted_steps=$faulted of $steps periods, every command zero" ;;
+  *) echo "usage: $0 identical|deadline SIM IMAGE POSES_FILE ID..."; exit 2 ;;
+esac
+echo BOARD_IN_THE_LOOP_OK
