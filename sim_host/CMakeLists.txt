@@ -2,7 +2,8 @@
 add_library(mppi_vs_sim STATIC src/robot_sim.cpp src/camera_sim.cpp src/task.cpp src/episode.cpp src/report.cpp
   src/controllers.cpp src/controllers_mppi.cpp src/controllers_mppi_ibvs.cpp src/controllers_mppi_3dvs.cpp
   src/controllers_mppi_pbvs.cpp src/scenario_recorder.cpp src/cli.cpp src/cli_help.cpp
-  src/campaign_files.cpp src/campaign_report.cpp src/campaign_table.cpp src/qemu_op_count.cpp src/text_numbers.cpp src/flag_parser.cpp)
+  src/campaign_files.cpp src/campaign_report.cpp src/campaign_table.cpp src/qemu_op_count.cpp src/text_numbers.cpp src/flag_parser.cpp
+  src/board_link.cpp src/board_compare.cpp)
 find_package(Threads REQUIRED)
 # Host side only: the command lines (CLI11) and the JSON lines (nlohmann-json).
 find_package(CLI11 CONFIG REQUIRED)

@@ -36,6 +36,9 @@ Running:
   --shard i/N         run only shard i of N (1-based): every N-th episode of
                       the (test, pose) plan, starting at the i-th. Shards are
                       disjoint and together are the whole plan
+  --board IMAGE       run every episode's controller in the board image under
+                      qemu-system-arm, as mppi_vs_sim --board (one QEMU per
+                      job); each JSON line gains "board", its compute times
   --out FILE          append the JSON lines to FILE (default stdout); episodes
                       already in FILE are skipped, so a killed run resumes
   --report FILE       write the Markdown report of FILE's episodes (with --out)
@@ -120,6 +123,7 @@ void add_campaign_flags(FlagParser& p, CampaignOptions& opt) {
   add_text_flag(p, "--poses", opt.pose_set);
   add_text_flag(p, "--out", opt.out_path);
   add_text_flag(p, "--report", opt.report_path);
+  add_text_flag(p, "--board", opt.board_image);
   // Its value is mppi_vs_sim flags, "--samples 32 ...": one word, taken even
   // though it starts with "--".
   p.add_one_word("--extra", [&opt](const V& v) -> std::string {

@@ -18,6 +18,7 @@ struct CampaignOptions {
   std::string out_path;     ///< JSON lines, appended; empty: stdout
   std::string report_path;  ///< Markdown report; empty: none
   std::string extra_args;   ///< mppi_vs_sim flags applied after every test's own
+  std::string board_image;  ///< --board: every episode's controller runs in this image under QEMU
   bool early_stop = true;
   double hold_s = 10.0;
   bool progress = false;

@@ -71,6 +71,7 @@ struct Run {
     spec.seed = spec.mppi.seed = episode_seed(spec.seed, key.pose);
     spec.early_stop = opt.early_stop;
     spec.early_stop_hold_s = opt.hold_s;
+    spec.board_image = opt.board_image;
     std::string err;
     const Clock::time_point start = Clock::now();
     const auto result = run_episode(spec, nullptr, &err);

@@ -73,6 +73,7 @@ EpisodeRecord make_record(const EpisodeKey& key, const TaskSpec& spec, const Epi
   e.faulted_steps = r.faulted_steps;
   e.wall_s = wall_s;
   e.extra = extra;
+  e.board = r.board;
   return e;
 }
 
@@ -98,6 +99,12 @@ std::string to_json_line(const EpisodeRecord& r) {
   j["faulted_steps"] = r.faulted_steps;
   if (!r.extra.empty()) j["extra"] = r.extra;      // only when set: the paper-parameter lines have none
   j["wall_s"] = std::round(r.wall_s * 1e3) / 1e3;  // [s], to the millisecond
+  if (r.board)
+    j["board"] = {{"steps", r.board->steps},
+                  {"compute_mean_ms", to_9_digits(r.board->mean_ms)},
+                  {"compute_p99_ms", to_9_digits(r.board->p99_ms)},
+                  {"compute_max_ms", to_9_digits(r.board->max_ms)},
+                  {"overruns", r.board->overruns}};
   return j.dump(-1, ' ', false, Json::error_handler_t::replace);
 }
 
@@ -120,6 +127,15 @@ bool parse_json_line(const std::string& line, EpisodeRecord& r) {
     const auto extra = get_string(j, "extra");
     if (!extra || extra->empty()) return false;
     r.extra = *extra;
+  }
+  if (j.contains("board")) {
+    const Json& b = j["board"];
+    EpisodeResult::BoardTiming bt;
+    if (!b.is_object() || !get_int(b, "steps", bt.steps) || !get_double(b, "compute_mean_ms", bt.mean_ms) ||
+        !get_double(b, "compute_p99_ms", bt.p99_ms) || !get_double(b, "compute_max_ms", bt.max_ms) ||
+        !get_int(b, "overruns", bt.overruns))
+      return false;
+    r.board = bt;
   }
   if (j.contains("commands_finite") &&
       !(get_bool(j, "commands_finite", r.commands_finite) && get_double(j, "max_abs_v", r.max_abs_v) &&

@@ -264,6 +264,18 @@ void add_constraint_and_output_flags(FlagParser& p, CliOptions& o) {
   });
 }
 
+void add_board_flags(FlagParser& p, CliOptions& o) {
+  p.add_valued("--board", 1, [&o](const V& v) {
+    const bool ok = v.size() == 1 && !v[0].empty();
+    if (ok) o.spec.board_image = v[0];
+    return set_if(ok, "--board expects a firmware image (.elf)");
+  });
+  p.add_valued("--compare-host", 0, [&o](const V&) {
+    o.compare_host = true;
+    return std::string();
+  });
+}
+
 // --profile's value, wherever it stands (the last one wins), so that the
 // profile can be applied before every other flag overrides it.
 std::optional<std::string> profile_of(const V& args) {
@@ -287,8 +299,10 @@ CliParse parse_flags(const V& args, CliOptions& opt, std::string& err) {
   add_sampling_flags(p, opt);
   add_profile_option_flags(p, opt);
   add_constraint_and_output_flags(p, opt);
+  add_board_flags(p, opt);
   const CliParse parsed = p.parse(args, err);
   if (parsed != CliParse::kOk) return parsed;
+  if (opt.compare_host && opt.spec.board_image.empty()) return err = "--compare-host needs --board", CliParse::kError;
   if (opt.spec.measured_depth && opt.spec.scheme != Scheme::kClassicalIbvs)
     return err = "--depth applies to c-ibvs only", CliParse::kError;
   if (opt.spec.depth_scale != 1.0 && (!is_image_based(opt.spec.scheme) || opt.spec.measured_depth))

@@ -121,6 +121,19 @@ MPPI (defaults: --profile default):
   --threads N         worker threads for the samples, 1..4 (default 1); the
                       result is bit-identical for any N
 
+The board in the loop (docs/targets.md):
+  --board IMAGE       run the controller in the board image (mppi_vs_image_board.elf
+                      of the m7 build) under qemu-system-arm, in lockstep with
+                      the simulated world; the task must be the image's
+                      configuration (mppi-ibvs, CASE #0, --samples 64
+                      --horizon 56, the default profile). The summary gains
+                      "board": the board's compute time per period (mean,
+                      p99, max [ms at 600 MHz on the timing model]) and overruns
+  --compare-host      with --board, also run the episode on the host: every
+                      period's command bits and status and the summary (less
+                      its timing fields) must be identical; prints IDENTICAL,
+                      or the first differing period and exits with 1
+
 Output:
   --trajectory FILE   write one CSV row per control period
   --summary-json FILE write the JSON summary to FILE ('-': stdout, default)
@@ -140,7 +153,9 @@ command: commands_finite, max_abs_v, max_abs_w [m/s, rad/s], faulted_steps
 (periods whose status was not ok).
 
 Exit status: 0 on a completed run (whatever its outcome), 2 on bad arguments
-or an initial pose that cannot be reached or does not see all four points.
+or an initial pose that cannot be reached or does not see all four points,
+1 if the board image failed (it died, hung or broke the protocol: the error
+names it) or --compare-host found a difference.
 )";
 }
 

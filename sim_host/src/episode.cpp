@@ -1,12 +1,15 @@
 #include "mppi_vs/sim/episode.hpp"
 
+#include <algorithm>
 #include <bitset>
 #include <cmath>
+#include <limits>
 #include <memory>
 
 #include "mppi_vs/firmware/control_loop.hpp"
 #include "mppi_vs/platform/host/host_clock.hpp"
 #include "mppi_vs/platform/ports.hpp"
+#include "mppi_vs/sim/board_link.hpp"
 #include "mppi_vs/sim/controllers.hpp"
 
 namespace mppi_vs::sim {
@@ -101,23 +104,81 @@ struct SimClock {
 using Loop = ControlLoop<float, HostController, SimClock, platform::MailboxFeatureSensor<float>,
                          platform::LatchVelocityActuator<float>, platform::MailboxJointEncoder>;
 
-// The world and the controller of one episode.
+// The controller side of an episode: what the world hands it each period
+// and what it commands.
+class ControllerSide {
+ public:
+  virtual ~ControllerSide() = default;
+  /// One period: the frame the sensor delivers (nullopt: none), the loop's
+  /// clock at the period's start [ns], the joints [m, rad] read with the
+  /// frame. nullopt (and why in error) if the side failed.
+  virtual std::optional<LoopTick<float>> period(const std::optional<FeatureFrame<float>>& frame, std::uint64_t start_ns,
+                                                const Vec6<double>& q, std::string* error) = 0;
+  /// The twist the robot executed over the period [m/s, rad/s].
+  virtual void report_applied(const Vec6<float>& v) = 0;
+  virtual double effective_samples() const = 0;
+};
+
+// The firmware's control loop on the host, over mailbox ports.
+class HostSide final : public ControllerSide {
+ public:
+  explicit HostSide(std::unique_ptr<HostController> c)
+      : controller_(std::move(c)), loop_(*controller_, clock_, sensor_, actuator_, encoder_) {}
+  std::optional<LoopTick<float>> period(const std::optional<FeatureFrame<float>>& frame, std::uint64_t start_ns,
+                                        const Vec6<double>& q, std::string*) override {
+    if (frame) sensor_.post(*frame);
+    clock_.start_period(start_ns);
+    encoder_.post(q);
+    return loop_.tick();
+  }
+  void report_applied(const Vec6<float>& v) override { actuator_.report_applied(v); }
+  double effective_samples() const override { return controller_->effective_samples(); }
+
+ private:
+  std::unique_ptr<HostController> controller_;
+  SimClock clock_;
+  platform::MailboxFeatureSensor<float> sensor_;
+  platform::LatchVelocityActuator<float> actuator_;
+  platform::MailboxJointEncoder encoder_;
+  Loop loop_;
+};
+
+// The board image under QEMU, in lockstep (board_link.hpp). The period's
+// start is implicit: the board counts periods of 20 ms itself.
+class BoardSide final : public ControllerSide {
+ public:
+  explicit BoardSide(std::unique_ptr<BoardLink> link) : link_(std::move(link)) {}
+  std::optional<LoopTick<float>> period(const std::optional<FeatureFrame<float>>& frame, std::uint64_t,
+                                        const Vec6<double>& q, std::string* error) override {
+    const auto t = link_->period(frame ? &*frame : nullptr, q, applied_, error);
+    if (!t) return std::nullopt;
+    LoopTick<float> tick;
+    tick.status = t->status;
+    tick.command = t->command;
+    tick.compute_ns = t->compute_ns;
+    return tick;
+  }
+  void report_applied(const Vec6<float>& v) override { applied_ = v; }
+  double effective_samples() const override { return std::numeric_limits<double>::quiet_NaN(); }
+
+ private:
+  std::unique_ptr<BoardLink> link_;
+  Vec6<float> applied_ = Vec6<float>::Zero();
+};
+
+// The world of one episode.
 struct World {
   RobotSim robot;
   CameraSim camera;
   VisualTarget<double> target;
-  std::unique_ptr<HostController> controller;
-  SimClock clock;
-  platform::MailboxFeatureSensor<float> sensor;
-  platform::LatchVelocityActuator<float> actuator;
-  platform::MailboxJointEncoder encoder;
+  std::unique_ptr<ControllerSide> side;
 
   explicit World(const TaskSpec& spec)
       : robot(spec.robot),
         camera(CameraIntrinsics<double>::paper(), paper_object_points<double>(), spec.noise, spec.seed) {}
 };
 
-// Places the robot and builds the controller; false with a reason if the task cannot start.
+// Places the robot and builds the controller side; false with a reason if the task cannot start.
 bool set_up(const TaskSpec& spec, const ControllerFactory& make, World& w, std::string* error) {
   if (!w.robot.set_camera_pose(spec.oMc_init)) {
     if (error) *error = "initial pose is outside the Afma6 joint limits";
@@ -129,10 +190,39 @@ bool set_up(const TaskSpec& spec, const ControllerFactory& make, World& w, std::
   }
   const auto cam = w.camera.intrinsics();
   w.target = make_target(spec.oMc_desired, w.camera.object_points(), cam);
+  if (!spec.board_image.empty()) {
+    const std::string mismatch = board_configuration_mismatch(spec);
+    if (!mismatch.empty()) {
+      if (error) *error = "--board: " + mismatch;
+      return false;
+    }
+    auto link = BoardLink::start(spec.board_image, error);
+    if (!link || !link->send_target(to_float(w.target), spec.mppi.seed, error)) return false;
+    w.side = std::make_unique<BoardSide>(std::move(link));
+    return true;
+  }
   const CalibrationError& e = spec.calibration;
   const auto cam_hat = cam.with_errors(e.df, e.drho_u, e.drho_v, e.du0, e.dv0).cast<float>();
-  w.controller = make(spec, to_float(w.target), cam_hat, error);
-  return w.controller != nullptr;
+  auto controller = make(spec, to_float(w.target), cam_hat, error);
+  if (!controller) return false;
+  w.side = std::make_unique<HostSide>(std::move(controller));
+  return true;
+}
+
+// The board's compute times over the periods that ran a step [ns].
+EpisodeResult::BoardTiming board_timing(std::vector<std::uint64_t> ns, int overruns) {
+  EpisodeResult::BoardTiming b;
+  b.overruns = overruns;
+  b.steps = static_cast<int>(ns.size());
+  if (ns.empty()) return b;
+  std::sort(ns.begin(), ns.end());
+  double sum = 0.0;
+  for (const std::uint64_t x : ns) sum += static_cast<double>(x);
+  b.mean_ms = sum / static_cast<double>(ns.size()) * 1e-6;
+  const std::size_t i99 = (99 * ns.size() + 99) / 100 - 1;  // the smallest value with 99 % at or below it
+  b.p99_ms = static_cast<double>(ns[i99]) * 1e-6;
+  b.max_ms = static_cast<double>(ns.back()) * 1e-6;
+  return b;
 }
 
 }  // namespace
@@ -146,8 +236,9 @@ std::optional<EpisodeResult> run_episode(const TaskSpec& spec, const ControllerF
                                          std::vector<TrajectorySample>* trajectory, std::string* error) {
   World w(spec);
   if (!set_up(spec, make, w, error)) return std::nullopt;
-  Loop loop(*w.controller, w.clock, w.sensor, w.actuator, w.encoder);
   EpisodeResult r;
+  std::vector<std::uint64_t> step_ns;  // --board: the board's compute time of each period that ran a step
+  int overruns = 0;
   const int n_steps = static_cast<int>(std::lround(spec.duration_s / spec.dt));
   const double threshold = convergence_threshold(spec.scheme);
   FaultInjector faults(spec.faults, spec.seed);
@@ -175,20 +266,23 @@ std::optional<EpisodeResult> run_episode(const TaskSpec& spec, const ControllerF
     if (spec.depth_scale != 1.0 && is_image_based(spec.scheme))
       for (Vec3<float>& cP : frame.cP) cP *= static_cast<float>(spec.depth_scale);  // same ray, depth off
     frame.stamp_ns = static_cast<std::uint64_t>(k) * period_ns;                     // captured now, on the loop's clock
-    if (const auto delivered = faults.pass(frame, k * spec.dt)) w.sensor.post(*delivered);
-    w.clock.start_period(static_cast<std::uint64_t>(k) * period_ns);
-    w.encoder.post(w.robot.joints());  // the encoders, read with the frame
-    const LoopTick<float> tick = loop.tick();
+    // The encoders are read with the frame.
+    const auto ticked = w.side->period(faults.pass(frame, k * spec.dt), static_cast<std::uint64_t>(k) * period_ns,
+                                       w.robot.joints(), error);
+    if (!ticked) return std::nullopt;
+    const LoopTick<float>& tick = *ticked;
+    if (tick.compute_ns > 0) step_ns.push_back(tick.compute_ns);
+    overruns += tick.status == Status::kDeadlineOverrun;
     const Vec6<double> v_c = tick.command.cast<double>();
     note_command(v_c, tick.status, r);
     const RobotStepReport rep = w.robot.step(v_c, spec.dt);
-    w.actuator.report_applied(w.robot.applied_camera_twist().cast<float>());
+    w.side->report_applied(w.robot.applied_camera_twist().cast<float>());
     r.joint_limit_stop_steps += rep.joint_limit_stop;
     r.max_compute_ms = std::max(r.max_compute_ms, static_cast<double>(tick.compute_ns) * 1e-6);
     ++r.steps;
     if (trajectory)
       trajectory->push_back(TrajectorySample{k * spec.dt, w.robot.joints(), v_c, oMc, view.uv, r.final_feature_error,
-                                             tick.status, rep.joint_limit_stop, w.controller->effective_samples(),
+                                             tick.status, rep.joint_limit_stop, w.side->effective_samples(),
                                              static_cast<double>(tick.compute_ns) * 1e-6});
     const bool goal = pose_at_goal(w.robot.camera_pose(), spec.oMc_desired);
     if (settling.update(r.converged, goal, rep.joint_limit_stop) && spec.early_stop && k + 1 < n_steps) {
@@ -197,6 +291,7 @@ std::optional<EpisodeResult> run_episode(const TaskSpec& spec, const ControllerF
     }
   }
   score_final_pose(w.robot.camera_pose(), spec.oMc_desired, r);
+  if (!spec.board_image.empty()) r.board = board_timing(std::move(step_ns), overruns);
   return r;
 }
 

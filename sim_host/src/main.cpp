@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "mppi_vs/sim/board_compare.hpp"
+#include "mppi_vs/sim/board_link.hpp"
 #include "mppi_vs/sim/cli.hpp"
 #include "mppi_vs/sim/episode.hpp"
 #include "mppi_vs/sim/report.hpp"
@@ -25,11 +27,29 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "mppi_vs_sim: %s\nTry 'mppi_vs_sim --help'.\n", err.c_str());
     return 2;
   }
+  if (!opt.spec.board_image.empty()) {
+    const std::string mismatch = board_configuration_mismatch(opt.spec);
+    if (!mismatch.empty()) {
+      std::fprintf(stderr, "mppi_vs_sim: --board: %s\n", mismatch.c_str());
+      return 2;
+    }
+  }
   std::vector<TrajectorySample> traj;
-  const auto result = run_episode(opt.spec, opt.trajectory_path.empty() ? nullptr : &traj, &err);
+  const bool keep_trajectory = !opt.trajectory_path.empty() || opt.compare_host;
+  const auto result = run_episode(opt.spec, keep_trajectory ? &traj : nullptr, &err);
   if (!result) {
     std::fprintf(stderr, "mppi_vs_sim: %s\n", err.c_str());
-    return 2;
+    return err.rfind("--board:", 0) == 0 ? 1 : 2;  // the image failed; else the task cannot start
+  }
+  int status = 0;
+  if (opt.compare_host) {
+    TaskSpec host_spec = opt.spec;
+    host_spec.board_image.clear();
+    std::vector<TrajectorySample> host_traj;
+    const auto host = run_episode(host_spec, &host_traj, &err);
+    const std::string verdict = host ? compare_with_host(traj, *result, host_traj, *host, opt.spec) : err;
+    std::fprintf(stderr, "%s\n", verdict.c_str());
+    if (verdict.rfind("IDENTICAL", 0) != 0) status = 1;
   }
   if (!opt.trajectory_path.empty()) {
     std::ofstream f(opt.trajectory_path);
@@ -50,5 +70,5 @@ int main(int argc, char** argv) {
     }
     f << json << "\n";
   }
-  return 0;
+  return status;
 }

@@ -49,6 +49,15 @@ std::string summary_json(const TaskSpec& spec, const EpisodeResult& r) {
   j["faulted_steps"] = r.faulted_steps;
   j["max_compute_ms"] = to_9_digits(r.max_compute_ms);
   j["duration_s"] = to_9_digits(spec.duration_s);
+  if (r.board) {
+    const EpisodeResult::BoardTiming& b = *r.board;
+    j["board"] = {{"image", spec.board_image},
+                  {"steps", b.steps},
+                  {"compute_mean_ms", to_9_digits(b.mean_ms)},
+                  {"compute_p99_ms", to_9_digits(b.p99_ms)},
+                  {"compute_max_ms", to_9_digits(b.max_ms)},
+                  {"overruns", b.overruns}};
+  }
   return j.dump();
 }
 

@@ -83,11 +83,12 @@ struct EpisodeRecord {
   double final_translation_error_m = 0.0, final_rotation_error_deg = 0.0;
   int steps = 0;
   bool stopped_early = false;
-  bool commands_finite = true;              ///< every command finite (under faults)
-  double max_abs_v = 0.0, max_abs_w = 0.0;  ///< largest commanded |v_i| [m/s], |w_i| [rad/s]
-  int faulted_steps = 0;                    ///< periods whose status was not ok
-  double wall_s = 0.0;                      ///< host time of the episode [s]
-  std::string extra;                        ///< the --extra flags it ran with ("" for none)
+  bool commands_finite = true;                      ///< every command finite (under faults)
+  double max_abs_v = 0.0, max_abs_w = 0.0;          ///< largest commanded |v_i| [m/s], |w_i| [rad/s]
+  int faulted_steps = 0;                            ///< periods whose status was not ok
+  double wall_s = 0.0;                              ///< host time of the episode [s]
+  std::string extra;                                ///< the --extra flags it ran with ("" for none)
+  std::optional<EpisodeResult::BoardTiming> board;  ///< --board: the board's compute times
 };
 
 EpisodeRecord make_record(const EpisodeKey& key, const TaskSpec& spec, const EpisodeResult& r, double wall_s,

@@ -12,6 +12,8 @@ struct CliOptions {
   TaskSpec spec;
   std::string trajectory_path;  ///< empty: no CSV
   std::string summary_path;     ///< empty or "-": stdout
+  /// With --board: also run the episode on the host and compare them.
+  bool compare_host = false;
   bool have_scheme = false;
   bool have_init = false;
 };

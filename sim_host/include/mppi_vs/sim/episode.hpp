@@ -52,6 +52,15 @@ struct EpisodeResult {
   bool commands_finite = true;
   double max_abs_v = 0.0, max_abs_w = 0.0;
   int faulted_steps = 0;  ///< steps whose status was not kOk
+  /// With TaskSpec::board_image: the board's compute time per period, on
+  /// its own clock (the Cortex-M7 timing model at 600 MHz, without the
+  /// divide and square-root stalls), over the periods that ran a step.
+  struct BoardTiming {
+    int steps = 0;
+    double mean_ms = 0.0, p99_ms = 0.0, max_ms = 0.0;
+    int overruns = 0;  ///< periods whose step ran out of the board's budget (kDeadlineOverrun)
+  };
+  std::optional<BoardTiming> board;
 };
 
 /// Convergence rule: |e| < 0.6 px on the 8 pixel errors (IBVS), |e| < 3 mm on

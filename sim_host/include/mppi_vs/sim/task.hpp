@@ -107,6 +107,9 @@ struct TaskSpec {
   /// joint-limit stop, or once the pose has met the R_LM test for hold_s.
   bool early_stop = false;
   double early_stop_hold_s = 10.0;  ///< [s]
+  /// --board: the controller runs in this firmware image under QEMU, in
+  /// lockstep with the world (board_link.hpp); empty: on the host.
+  std::string board_image;
 };
 
 /// The lambda a task runs with: the given one, else 0.5 (classical) or the
