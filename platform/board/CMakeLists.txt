@@ -78,7 +78,7 @@ if(MPPI_VS_CROSS_HASH_CHECK)
                         FAIL_REGULAR_EXPRESSION "MISMATCH;FAULT;status=([^o]|o[^k])")
   # The board in the loop: the product image servoing the host's simulated
   # Afma6 through its links, with the host's command bits, on task #113 and
-  # three campaign poses; and its deadline fallback.
+  # three campaign poses; its deadline fallback; 1 % of the frames lost on the line.
   set(sim ${PROJECT_SOURCE_DIR}/build/host-release/sim_host/mppi_vs_sim)
   set(poses ${PROJECT_SOURCE_DIR}/sim_host/data/campaign/poses.csv)
   add_test(NAME board.in_the_loop_identical_to_the_host
@@ -87,6 +87,10 @@ if(MPPI_VS_CROSS_HASH_CHECK)
   add_test(NAME board.in_the_loop_deadline_fallback
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_board_in_the_loop.sh deadline ${sim}
                    $<TARGET_FILE:mppi_vs_image_board_tight> ${poses} 113)
-  set_tests_properties(board.in_the_loop_identical_to_the_host board.in_the_loop_deadline_fallback PROPERTIES
+  add_test(NAME board.in_the_loop_line_faults
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_board_in_the_loop.sh linkfaults ${sim}
+                   $<TARGET_FILE:mppi_vs_image_board> ${poses} 113)
+  set_tests_properties(board.in_the_loop_identical_to_the_host board.in_the_loop_deadline_fallback
+                       board.in_the_loop_line_faults PROPERTIES
                        PASS_REGULAR_EXPRESSION "BOARD_IN_THE_LOOP_OK" FAIL_REGULAR_EXPRESSION "MISMATCH;FAULT")
 endif()

@@ -11,6 +11,12 @@
 #     finished step: none has finished, so zero) for five periods, then
 #     commands zero; every period's kDeadlineOverrun reaches the host in the
 #     reports, the episode completes, and no command moves the robot.
+#   run_board_in_the_loop.sh linkfaults SIM IMAGE POSES_FILE ID
+#     10 s (500 periods) with the simulated line losing 1 % of the frames in
+#     each direction (--link-faults 0.01, seeded): the episode completes,
+#     frames were lost both ways, every period's status on the board is what
+#     the losses imply (status_mismatches 0: every bad frame rejected, no
+#     good one lost) and every command is finite.
 # Prints BOARD_IN_THE_LOOP_OK when every check holds.
 set -euo pipefail
 mode=$1 sim=$2 image=$3 poses=$4
@@ -46,6 +52,18 @@ case $mode in
     [ "$(field max_abs_v "$board")" = 0.0 ] && [ "$(field max_abs_w "$board")" = 0.0 ] ||
       { echo "a command moved the robot"; exit 1; }
     echo "overruns=$overruns faulted_steps=$faulted of $steps periods, every command zero" ;;
-  *) echo "usage: $0 identical|deadline SIM IMAGE POSES_FILE ID..."; exit 2 ;;
+  linkfaults)
+    id=$1
+    # shellcheck disable=SC2046
+    board=$("$sim" "${task[@]}" --init $(pose_of "$id") --duration 10 --board "$image" --link-faults 0.01)
+    echo "board: $board"
+    [ "$(field steps "$board")" -eq 500 ] || { echo "the episode did not complete"; exit 1; }
+    to=$(( $(field features_lost "$board") + $(field answers_lost "$board") ))
+    from=$(( $(field requests_lost "$board") + $(field commands_lost "$board") + $(field reports_lost "$board") ))
+    [ "$to" -gt 0 ] && [ "$from" -gt 0 ] || { echo "the line lost no frame in one direction"; exit 1; }
+    [ "$(field status_mismatches "$board")" -eq 0 ] || { echo "a period's status is not what the losses imply"; exit 1; }
+    [ "$(field commands_finite "$board")" = true ] || { echo "a command was not finite"; exit 1; }
+    echo "frames lost: $to to the board, $from from it; every status as the losses imply" ;;
+  *) echo "usage: $0 identical|deadline|linkfaults SIM IMAGE POSES_FILE ID..."; exit 2 ;;
 esac
 echo BOARD_IN_THE_LOOP_OK

@@ -1,5 +1,6 @@
 #include "mppi_vs/sim/board_compare.hpp"
 
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <nlohmann/json.hpp>
@@ -21,7 +22,13 @@ std::string twist_text(const Vec6<double>& v) {
 }
 
 bool same_bits(const Vec6<double>& a, const Vec6<double>& b) {
-  return std::memcmp(a.data(), b.data(), 6 * sizeof(double)) == 0;
+  for (int i = 0; i < 6; ++i) {
+    std::uint64_t x = 0, y = 0;
+    std::memcpy(&x, &a(i), sizeof x);
+    std::memcpy(&y, &b(i), sizeof y);
+    if (x != y) return false;
+  }
+  return true;
 }
 
 // The summary less the fields that time the controller.

@@ -150,6 +150,7 @@ std::unique_ptr<BoardLink> BoardLink::start(const std::string& image, std::strin
                                          "-kernel",
                                          image};
   std::vector<char*> argv;
+  argv.reserve(args.size() + 1);
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
   const int log_fd = ::open(b->log_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
@@ -255,6 +256,16 @@ bool BoardLink::wait_taken(int fd, std::string* error) {
   }
 }
 
+// The board's frames in the raw stream, by type: its length (0: not one of the board's).
+int board_frame_bytes(std::uint8_t type) {
+  switch (type) {
+    case jl::kTypeRequest: return jl::kRequestBytes;
+    case jl::kTypeCommand: return jl::kCommandBytes;
+    case jl::kTypeReport: return jl::kReportBytes;
+    default: return 0;
+  }
+}
+
 template <class Done>
 bool BoardLink::pump(Done&& done, const char* waiting_for, std::string* error) {
   const auto deadline = Clock::now() + kWaitTimeout;
@@ -274,41 +285,95 @@ bool BoardLink::pump(Done&& done, const char* waiting_for, std::string* error) {
       ::poll(&pf, 1, 50);
       continue;
     }
-    for (ssize_t i = 0; i < n; ++i) {
-      const std::uint8_t b = buf[i];
-      const auto rq = requests_.feed(b);
-      const auto cm = commands_.feed(b);
-      const auto rp = reports_.feed(b);
-      using E = jl::RequestDecoder::Event;
-      if (rq == E::kBadCrc || cm == jl::CommandDecoder::Event::kBadCrc || rp == jl::ReportDecoder::Event::kBadCrc) {
-        if (error) *error = failure("a frame from the board failed its CRC");
-        return false;
-      }
-      const auto expect = [this, error](std::uint16_t got, std::uint32_t want, const char* what) {
-        if (got == static_cast<std::uint16_t>(want)) return true;
-        if (error)
-          *error = failure(std::string(what) + " " + std::to_string(got) + " out of order (expected " +
-                           std::to_string(static_cast<std::uint16_t>(want)) + ")");
-        return false;
-      };
-      if (rq == E::kFrame) {
-        if (!expect(requests_.sequence(), static_cast<std::uint32_t>(requests_seen_), "request")) return false;
-        ++requests_seen_;
-      }
-      if (cm == jl::CommandDecoder::Event::kFrame) {
-        if (!expect(commands_.sequence(), period_, "command")) return false;
-        tick_.command = commands_.twist();
-        have_command_ = true;
-      }
-      if (rp == jl::ReportDecoder::Event::kFrame) {
-        if (!expect(reports_.sequence(), period_, "report")) return false;
-        tick_.status = static_cast<Status>(reports_.status());
-        tick_.compute_ns = reports_.compute_ns();
-        have_report_ = true;
-      }
-    }
+    raw_.insert(raw_.end(), buf, buf + n);
+    if (!take_frames(error)) return false;
   }
   return true;
+}
+
+// The complete frames at the front of the raw stream: each checked strictly
+// (the board's own output, before the simulated line), then passed through
+// the line's faults to the joint controller's decoders.
+bool BoardLink::take_frames(std::string* error) {
+  std::size_t at = 0;
+  for (;;) {
+    if (raw_.size() - at < 3) break;
+    const std::uint8_t* f = raw_.data() + at;
+    const int len = board_frame_bytes(f[2]);
+    if (f[0] != jl::kSync0 || f[1] != jl::kSync1 || len == 0) {
+      if (error) *error = failure("the board sent bytes that are not one of its frames");
+      return false;
+    }
+    if (raw_.size() - at < static_cast<std::size_t>(len)) break;
+    if (jl::crc16(f + 2, len - 4) != platform::link::detail::get_u16(f + len - 2)) {
+      if (error) *error = failure("a frame from the board failed its CRC");
+      return false;
+    }
+    const std::uint16_t seq = platform::link::detail::get_u16(f + 3);
+    const auto expect = [&](std::uint32_t want, const char* what) {
+      if (seq == static_cast<std::uint16_t>(want)) return true;
+      if (error)
+        *error = failure(std::string(what) + " " + std::to_string(seq) + " out of order (expected " +
+                         std::to_string(static_cast<std::uint16_t>(want)) + ")");
+      return false;
+    };
+    if (f[2] == jl::kTypeRequest) {
+      if (!expect(static_cast<std::uint32_t>(requests_seen_), "request")) return false;
+      ++requests_seen_;
+    } else if (f[2] == jl::kTypeCommand) {
+      if (!expect(period_, "command")) return false;
+      tick_.command = Vec6<float>::Zero();  // until the line delivers it
+    } else {
+      if (!expect(period_, "report")) return false;
+      tick_.status = static_cast<Status>(f[5]);
+      tick_.compute_ns = platform::link::detail::get_le<std::uint32_t>(f + 6);
+      have_report_ = true;
+    }
+    deliver_to_joint_controller(f, len);
+    at += static_cast<std::size_t>(len);
+  }
+  raw_.erase(raw_.begin(), raw_.begin() + static_cast<std::ptrdiff_t>(at));
+  return true;
+}
+
+// One frame of the board's through the line (dropped, a bit flipped, or as
+// it is) to the joint controller's decoders; what they take is what it got.
+void BoardLink::deliver_to_joint_controller(const std::uint8_t* f, int len) {
+  std::vector<std::uint8_t> bytes(f, f + len);
+  const LineFate fate = line_fate(bytes);
+  LinkFaultCounts& c = link_;
+  if (fate != LineFate::kDelivered) {
+    if (f[2] == jl::kTypeRequest) ++c.requests_lost;
+    if (f[2] == jl::kTypeCommand) ++c.commands_lost;
+    if (f[2] == jl::kTypeReport) ++c.reports_lost;
+  }
+  for (const std::uint8_t b : bytes) {
+    if (requests_.feed(b) == jl::RequestDecoder::Event::kFrame &&
+        requests_.sequence() == static_cast<std::uint16_t>(requests_seen_ - 1))
+      request_delivered_ = true;
+    if (commands_.feed(b) == jl::CommandDecoder::Event::kFrame &&
+        commands_.sequence() == static_cast<std::uint16_t>(period_))
+      tick_.command = commands_.twist();
+    (void)reports_.feed(b);  // the joint controller reads reports as it likes; the simulator took the raw one
+  }
+}
+
+// The line's fate for a frame: with the fault rate, half of the faults drop
+// it and half flip one of its bits (in place).
+BoardLink::LineFate BoardLink::line_fate(std::vector<std::uint8_t>& frame) {
+  if (!(fault_rate_ > 0.0) || !(rng_.uniform_double() < fault_rate_)) return LineFate::kDelivered;
+  if (rng_.uniform_double() < 0.5) {
+    frame.clear();
+    return LineFate::kDropped;
+  }
+  const auto bit = static_cast<std::size_t>(rng_.uniform_double() * 8.0 * static_cast<double>(frame.size()));
+  frame[bit / 8] = static_cast<std::uint8_t>(frame[bit / 8] ^ (1u << (bit % 8)));
+  return LineFate::kCorrupted;
+}
+
+void BoardLink::set_line_faults(double rate, std::uint64_t seed) {
+  fault_rate_ = rate;
+  rng_ = Xorshift128Plus(seed ^ 0x6c696e65ULL);  // "line"
 }
 
 bool BoardLink::send_target(const VisualTarget<float>& target, std::uint64_t seed, std::string* error) {
@@ -319,18 +384,43 @@ bool BoardLink::send_target(const VisualTarget<float>& target, std::uint64_t see
 
 std::optional<BoardTick> BoardLink::period(const FeatureFrame<float>* frame, const Vec6<double>& q,
                                            const Vec6<float>& executed, std::string* error) {
+  LinkFaultCounts& c = link_;
+  bool frame_reaches_board = false;
   if (frame) {
     std::uint8_t f[fl::kFeaturesBytes];
     fl::encode_features(*frame, f);
-    if (!write_all(feature_fd_, f, sizeof f, error) || !wait_taken(feature_fd_, error)) return std::nullopt;
+    std::vector<std::uint8_t> bytes(f, f + fl::kFeaturesBytes);
+    const LineFate fate = line_fate(bytes);
+    c.features_lost += fate != LineFate::kDelivered;
+    frame_reaches_board = fate == LineFate::kDelivered;
+    if (!bytes.empty() &&
+        (!write_all(feature_fd_, bytes.data(), bytes.size(), error) || !wait_taken(feature_fd_, error)))
+      return std::nullopt;
   }
+  // The board's request k came before its last command and report (or comes now, at the start).
   const int k = static_cast<int>(period_);
-  if (!pump([&] { return requests_seen_ > k; }, "joint request", error)) return std::nullopt;
-  std::uint8_t a[jl::kAnswerBytes];
-  jl::encode_answer(static_cast<std::uint16_t>(period_), q, executed, a);
-  if (!write_all(joint_fd_, a, sizeof a, error)) return std::nullopt;
-  have_command_ = have_report_ = false;
-  if (!pump([&] { return have_command_ && have_report_; }, "command and report", error)) return std::nullopt;
+  if (requests_seen_ <= k && !pump([&] { return requests_seen_ > k; }, "joint request", error)) return std::nullopt;
+  // A joint controller answers only the requests it received.
+  bool answer_reaches_board = false;
+  if (request_delivered_) {
+    std::uint8_t a[jl::kAnswerBytes];
+    jl::encode_answer(static_cast<std::uint16_t>(period_), q, executed, a);
+    std::vector<std::uint8_t> bytes(a, a + jl::kAnswerBytes);
+    const LineFate fate = line_fate(bytes);
+    c.answers_lost += fate != LineFate::kDelivered;
+    answer_reaches_board = fate == LineFate::kDelivered;
+    if (!bytes.empty() && !write_all(joint_fd_, bytes.data(), bytes.size(), error)) return std::nullopt;
+  }
+  request_delivered_ = false;
+  have_report_ = false;
+  if (!pump([&] { return have_report_; }, "command and report", error)) return std::nullopt;
+  // What the board must have made of the period: no frame, or no joints, when the line lost them.
+  if (!frame_reaches_board)
+    c.status_mismatches += tick_.status != Status::kNoFrame;
+  else if (!answer_reaches_board)
+    c.status_mismatches += tick_.status != Status::kNoJointReading;
+  else
+    c.status_mismatches += tick_.status == Status::kNoFrame || tick_.status == Status::kNoJointReading;
   ++period_;
   return tick_;
 }

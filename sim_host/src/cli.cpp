@@ -270,6 +270,12 @@ void add_board_flags(FlagParser& p, CliOptions& o) {
     if (ok) o.spec.board_image = v[0];
     return set_if(ok, "--board expects a firmware image (.elf)");
   });
+  p.add_valued("--link-faults", 1, [&o](const V& v) {
+    double x = 0.0;
+    const bool ok = v.size() == 1 && parse_double(v[0], x) && x >= 0.0 && x <= 0.5;
+    if (ok) o.spec.board_link_fault_rate = x;
+    return set_if(ok, "--link-faults expects a share of frames in [0, 0.5]");
+  });
   p.add_valued("--compare-host", 0, [&o](const V&) {
     o.compare_host = true;
     return std::string();
@@ -303,6 +309,8 @@ CliParse parse_flags(const V& args, CliOptions& opt, std::string& err) {
   const CliParse parsed = p.parse(args, err);
   if (parsed != CliParse::kOk) return parsed;
   if (opt.compare_host && opt.spec.board_image.empty()) return err = "--compare-host needs --board", CliParse::kError;
+  if (opt.spec.board_link_fault_rate > 0.0 && opt.spec.board_image.empty())
+    return err = "--link-faults needs --board", CliParse::kError;
   if (opt.spec.measured_depth && opt.spec.scheme != Scheme::kClassicalIbvs)
     return err = "--depth applies to c-ibvs only", CliParse::kError;
   if (opt.spec.depth_scale != 1.0 && (!is_image_based(opt.spec.scheme) || opt.spec.measured_depth))

@@ -129,6 +129,12 @@ The board in the loop (docs/targets.md):
                       --horizon 56, the default profile). The summary gains
                       "board": the board's compute time per period (mean,
                       p99, max [ms at 600 MHz on the timing model]) and overruns
+  --link-faults P     with --board, the line loses a share P of the frames in
+                      each direction (half dropped, half with a bit flipped;
+                      seeded); the summary's board.link_faults counts them and
+                      the periods whose board status was not what the losses
+                      imply (status_mismatches: 0 when the board rejected
+                      every bad frame)
   --compare-host      with --board, also run the episode on the host: every
                       period's command bits and status and the summary (less
                       its timing fields) must be identical; prints IDENTICAL,

@@ -117,6 +117,8 @@ class ControllerSide {
   /// The twist the robot executed over the period [m/s, rad/s].
   virtual void report_applied(const Vec6<float>& v) = 0;
   virtual double effective_samples() const = 0;
+  /// The line faults, for a side that has a line.
+  virtual std::optional<LinkFaultCounts> link_faults() const { return std::nullopt; }
 };
 
 // The firmware's control loop on the host, over mailbox ports.
@@ -160,10 +162,19 @@ class BoardSide final : public ControllerSide {
   }
   void report_applied(const Vec6<float>& v) override { applied_ = v; }
   double effective_samples() const override { return std::numeric_limits<double>::quiet_NaN(); }
+  std::optional<LinkFaultCounts> link_faults() const override {
+    if (!faulty_) return std::nullopt;
+    return link_->link_faults();
+  }
+  void set_line_faults(double rate, std::uint64_t seed) {
+    faulty_ = rate > 0.0;
+    link_->set_line_faults(rate, seed);
+  }
 
  private:
   std::unique_ptr<BoardLink> link_;
   Vec6<float> applied_ = Vec6<float>::Zero();
+  bool faulty_ = false;
 };
 
 // The world of one episode.
@@ -198,7 +209,9 @@ bool set_up(const TaskSpec& spec, const ControllerFactory& make, World& w, std::
     }
     auto link = BoardLink::start(spec.board_image, error);
     if (!link || !link->send_target(to_float(w.target), spec.mppi.seed, error)) return false;
-    w.side = std::make_unique<BoardSide>(std::move(link));
+    auto side = std::make_unique<BoardSide>(std::move(link));
+    side->set_line_faults(spec.board_link_fault_rate, spec.seed);
+    w.side = std::move(side);
     return true;
   }
   const CalibrationError& e = spec.calibration;
@@ -291,7 +304,10 @@ std::optional<EpisodeResult> run_episode(const TaskSpec& spec, const ControllerF
     }
   }
   score_final_pose(w.robot.camera_pose(), spec.oMc_desired, r);
-  if (!spec.board_image.empty()) r.board = board_timing(std::move(step_ns), overruns);
+  if (!spec.board_image.empty()) {
+    r.board = board_timing(std::move(step_ns), overruns);
+    r.board->link = w.side->link_faults();
+  }
   return r;
 }
 

@@ -57,6 +57,14 @@ std::string summary_json(const TaskSpec& spec, const EpisodeResult& r) {
                   {"compute_p99_ms", to_9_digits(b.p99_ms)},
                   {"compute_max_ms", to_9_digits(b.max_ms)},
                   {"overruns", b.overruns}};
+    if (b.link)
+      j["board"]["link_faults"] = {{"rate", to_9_digits(spec.board_link_fault_rate)},
+                                   {"features_lost", b.link->features_lost},
+                                   {"answers_lost", b.link->answers_lost},
+                                   {"requests_lost", b.link->requests_lost},
+                                   {"commands_lost", b.link->commands_lost},
+                                   {"reports_lost", b.link->reports_lost},
+                                   {"status_mismatches", b.link->status_mismatches}};
   }
   return j.dump();
 }

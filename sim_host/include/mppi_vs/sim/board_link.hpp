@@ -17,9 +17,11 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "mppi_vs/firmware/rng.hpp"
 #include "mppi_vs/platform/joint_link.hpp"
-#include "mppi_vs/sim/task.hpp"
+#include "mppi_vs/sim/episode.hpp"
 
 namespace mppi_vs::sim {
 
@@ -45,6 +47,16 @@ class BoardLink {
   BoardLink& operator=(const BoardLink&) = delete;
 
   /// The target and the seed of the controller's random streams.
+  /// Simulates a faulty line from here on: each frame, in each direction
+  /// (features frames and answers to the board; requests, commands and
+  /// reports from it), is lost with probability rate, half of the losses
+  /// dropped and half with one bit flipped; seeded. The joint controller
+  /// answers only the requests it gets and stops the robot for a period
+  /// whose command it did not get; the statuses come from the board's raw
+  /// reports (the simulator sees both ends of the line).
+  void set_line_faults(double rate, std::uint64_t seed);
+  const LinkFaultCounts& link_faults() const { return link_; }
+
   bool send_target(const VisualTarget<float>& target, std::uint64_t seed, std::string* error);
   /// Period k (k counts from 0 with each call): frame (nullptr: none this
   /// period), the joints q [m, rad] and the twist executed over the last
@@ -58,8 +70,12 @@ class BoardLink {
   bool write_all(int fd, const std::uint8_t* p, std::size_t n, std::string* error);
   bool wait_taken(int fd, std::string* error);
   // Reads the joint link until done() or the period's time is up.
+  enum class LineFate { kDelivered, kDropped, kCorrupted };
   template <class Done>
   bool pump(Done&& done, const char* waiting_for, std::string* error);
+  bool take_frames(std::string* error);
+  void deliver_to_joint_controller(const std::uint8_t* f, int len);
+  LineFate line_fate(std::vector<std::uint8_t>& frame);
   std::string failure(const std::string& what);
 
   pid_t qemu_ = -1;
@@ -69,9 +85,13 @@ class BoardLink {
   platform::joint_link::CommandDecoder commands_;
   platform::joint_link::ReportDecoder reports_;
   std::uint32_t period_ = 0;
-  int requests_seen_ = 0;  // requests 0 .. requests_seen_ - 1 have come (numbers mod 2^16)
-  bool have_command_ = false, have_report_ = false;
+  int requests_seen_ = 0;          // requests 0 .. requests_seen_ - 1 have come (numbers mod 2^16)
+  std::vector<std::uint8_t> raw_;  // the board's bytes not yet in a complete frame
+  bool request_delivered_ = false, have_report_ = false;
   BoardTick tick_;
+  double fault_rate_ = 0.0;
+  Xorshift128Plus rng_;
+  LinkFaultCounts link_;
 };
 
 }  // namespace mppi_vs::sim

@@ -26,6 +26,17 @@ struct TrajectorySample {
   double compute_ms = 0.0;         ///< controller time of the step [ms]
 };
 
+/// --board with line faults (BoardLink::set_line_faults): the frames the
+/// simulated line lost or corrupted, per kind, and the periods whose status
+/// on the board was not what the losses imply (kNoFrame without an intact
+/// features frame, else kNoJointReading without an intact answer, else
+/// neither): 0 when the board rejected every bad frame and lost no good one.
+struct LinkFaultCounts {
+  int features_lost = 0, answers_lost = 0;                     ///< to the board
+  int requests_lost = 0, commands_lost = 0, reports_lost = 0;  ///< from it
+  int status_mismatches = 0;
+};
+
 /// The paper's outcome classes (Section IV-A) are exclusive: P_out if a point
 /// left the image (the robot stops at once, the episode ends); else success
 /// if the final pose meets the R_LM test; else R_JL if the robot was stopped
@@ -58,7 +69,8 @@ struct EpisodeResult {
   struct BoardTiming {
     int steps = 0;
     double mean_ms = 0.0, p99_ms = 0.0, max_ms = 0.0;
-    int overruns = 0;  ///< periods whose step ran out of the board's budget (kDeadlineOverrun)
+    int overruns = 0;                     ///< periods whose step ran out of the board's budget (kDeadlineOverrun)
+    std::optional<LinkFaultCounts> link;  ///< with line faults
   };
   std::optional<BoardTiming> board;
 };

@@ -110,6 +110,9 @@ struct TaskSpec {
   /// --board: the controller runs in this firmware image under QEMU, in
   /// lockstep with the world (board_link.hpp); empty: on the host.
   std::string board_image;
+  /// --link-faults: with board_image, the share of frames the simulated
+  /// line loses in each direction (BoardLink::set_line_faults).
+  double board_link_fault_rate = 0.0;
 };
 
 /// The lambda a task runs with: the given one, else 0.5 (classical) or the
