@@ -43,7 +43,12 @@ std::vector<std::uint8_t> features(const FeatureFrame<float>& f) {
   return {b, b + fl::kFeaturesBytes};
 }
 
-bool same_bits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool same_bits(float a, float b) {
+  std::uint32_t x = 0, y = 0;
+  std::memcpy(&x, &a, sizeof x);
+  std::memcpy(&y, &b, sizeof y);
+  return x == y;
+}
 }  // namespace
 
 TEST(FeatureLink, FramesHaveTheDocumentedLayout) {
@@ -56,7 +61,7 @@ TEST(FeatureLink, FramesHaveTheDocumentedLayout) {
   EXPECT_EQ(std::memcmp(f.data() + 14, u0, 4), 0);
   float z0 = 0.0f;
   std::uint32_t bits = 0;
-  for (int i = 0; i < 4; ++i) bits |= static_cast<std::uint32_t>(f[static_cast<std::size_t>(46 + i)]) << (8 * i);
+  for (int i = 0; i < 4; ++i) bits |= static_cast<std::uint32_t>(f[46 + static_cast<std::size_t>(i)]) << (8 * i);
   std::memcpy(&z0, &bits, 4);
   EXPECT_TRUE(same_bits(z0, 0.6f));
   EXPECT_EQ(f[62] | (f[63] << 8), platform::link::crc16(f.data() + 2, 60));

@@ -120,7 +120,12 @@ TEST(JointLink, TheExecutedTwistIsOfferedOnlyWhenTheAnswerHasOne) {
   uart.queue(f, jl::kAnswerBytes);
   enc.poll();
   ASSERT_TRUE(enc.executed_twist(got));
-  EXPECT_EQ(std::memcmp(got.data(), v.data(), sizeof(float) * 6), 0);
+  for (int i = 0; i < 6; ++i) {
+    std::uint32_t x = 0, y = 0;
+    std::memcpy(&x, &got(i), 4);
+    std::memcpy(&y, &v(i), 4);
+    EXPECT_EQ(x, y) << i;
+  }
   Vec6<double> q;
   ASSERT_TRUE(enc.read(q));
   EXPECT_FALSE(enc.executed_twist(got));  // the next request has no answer yet
