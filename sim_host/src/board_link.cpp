@@ -54,9 +54,13 @@ int listen_on(const std::string& path) {
   return fd;
 }
 
-// The connection on a listening socket, or -1 at the deadline.
-int accept_by(int listen_fd, Clock::time_point deadline) {
+// The connection on a listening socket, or -1 at the deadline or once the
+// child has exited (it is then reaped by BoardLink::failure()).
+int accept_by(int listen_fd, Clock::time_point deadline, pid_t child) {
   while (Clock::now() < deadline) {
+    siginfo_t info{};
+    if (::waitid(P_PID, static_cast<id_t>(child), &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid == child)
+      return -1;
     pollfd p{listen_fd, POLLIN, 0};
     if (::poll(&p, 1, 50) > 0) {
       const int fd = ::accept4(listen_fd, nullptr, nullptr, SOCK_NONBLOCK | SOCK_CLOEXEC);
@@ -174,8 +178,8 @@ std::unique_ptr<BoardLink> BoardLink::start(const std::string& image, std::strin
   }
   b->qemu_ = pid;
   const auto deadline = Clock::now() + kConnectTimeout;
-  b->joint_fd_ = accept_by(joint_listen, deadline);
-  b->feature_fd_ = b->joint_fd_ >= 0 ? accept_by(feature_listen, deadline) : -1;
+  b->joint_fd_ = accept_by(joint_listen, deadline, pid);
+  b->feature_fd_ = b->joint_fd_ >= 0 ? accept_by(feature_listen, deadline, pid) : -1;
   close_listeners();
   if (b->joint_fd_ < 0 || b->feature_fd_ < 0)
     return fail(
@@ -197,6 +201,12 @@ BoardLink::~BoardLink() {
     for (const char* f : {"/joint.sock", "/feature.sock", "/qemu.log"}) ::unlink((dir_ + f).c_str());
     ::rmdir(dir_.c_str());
   }
+}
+
+bool BoardLink::qemu_running() const {
+  siginfo_t info{};
+  return qemu_ > 0 &&
+         !(::waitid(P_PID, static_cast<id_t>(qemu_), &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid == qemu_);
 }
 
 // The error, with whether QEMU is still running and the end of its output.
@@ -248,7 +258,7 @@ bool BoardLink::wait_taken(int fd, std::string* error) {
       return false;
     }
     if (unread == 0) return true;
-    if (Clock::now() > deadline) {
+    if (!qemu_running() || Clock::now() > deadline) {
       if (error) *error = failure("the board does not read its feature link");
       return false;
     }
@@ -271,16 +281,16 @@ bool BoardLink::pump(Done&& done, const char* waiting_for, std::string* error) {
   const auto deadline = Clock::now() + kWaitTimeout;
   std::uint8_t buf[512];
   while (!done()) {
+    if (Clock::now() > deadline) {
+      if (error) *error = failure(std::string("no ") + waiting_for + " from the board in time");
+      return false;
+    }
     const ssize_t n = ::recv(joint_fd_, buf, sizeof buf, 0);
     if (n == 0 || (n < 0 && errno != EAGAIN && errno != EINTR)) {
       if (error) *error = failure(std::string("the joint link closed while waiting for ") + waiting_for);
       return false;
     }
     if (n < 0) {
-      if (Clock::now() > deadline) {
-        if (error) *error = failure(std::string("no ") + waiting_for + " from the board in time");
-        return false;
-      }
       pollfd pf{joint_fd_, POLLIN, 0};
       ::poll(&pf, 1, 50);
       continue;
@@ -322,9 +332,13 @@ bool BoardLink::take_frames(std::string* error) {
       ++requests_seen_;
     } else if (f[2] == jl::kTypeCommand) {
       if (!expect(period_, "command")) return false;
-      tick_.command = Vec6<float>::Zero();  // until the line delivers it
+      have_command_ = true;
     } else {
       if (!expect(period_, "report")) return false;
+      if (!have_command_) {
+        if (error) *error = failure("the board reported on a command it did not send");
+        return false;
+      }
       tick_.status = static_cast<Status>(f[5]);
       tick_.compute_ns = platform::link::detail::get_le<std::uint32_t>(f + 6);
       have_report_ = true;
@@ -348,9 +362,7 @@ void BoardLink::deliver_to_joint_controller(const std::uint8_t* f, int len) {
     if (f[2] == jl::kTypeReport) ++c.reports_lost;
   }
   for (const std::uint8_t b : bytes) {
-    if (requests_.feed(b) == jl::RequestDecoder::Event::kFrame &&
-        requests_.sequence() == static_cast<std::uint16_t>(requests_seen_ - 1))
-      request_delivered_ = true;
+    if (requests_.feed(b) == jl::RequestDecoder::Event::kFrame) delivered_request_ = requests_.sequence();
     if (commands_.feed(b) == jl::CommandDecoder::Event::kFrame &&
         commands_.sequence() == static_cast<std::uint16_t>(period_))
       tick_.command = commands_.twist();
@@ -385,6 +397,8 @@ bool BoardLink::send_target(const VisualTarget<float>& target, std::uint64_t see
 std::optional<BoardTick> BoardLink::period(const FeatureFrame<float>* frame, const Vec6<double>& q,
                                            const Vec6<float>& executed, std::string* error) {
   LinkFaultCounts& c = link_;
+  tick_ = BoardTick{};  // zero until the line delivers the command: the joint controller stops the robot
+  have_command_ = have_report_ = false;
   bool frame_reaches_board = false;
   if (frame) {
     std::uint8_t f[fl::kFeaturesBytes];
@@ -402,7 +416,7 @@ std::optional<BoardTick> BoardLink::period(const FeatureFrame<float>* frame, con
   if (requests_seen_ <= k && !pump([&] { return requests_seen_ > k; }, "joint request", error)) return std::nullopt;
   // A joint controller answers only the requests it received.
   bool answer_reaches_board = false;
-  if (request_delivered_) {
+  if (delivered_request_ == static_cast<std::uint16_t>(period_)) {
     std::uint8_t a[jl::kAnswerBytes];
     jl::encode_answer(static_cast<std::uint16_t>(period_), q, executed, a);
     std::vector<std::uint8_t> bytes(a, a + jl::kAnswerBytes);
@@ -411,16 +425,20 @@ std::optional<BoardTick> BoardLink::period(const FeatureFrame<float>* frame, con
     answer_reaches_board = fate == LineFate::kDelivered;
     if (!bytes.empty() && !write_all(joint_fd_, bytes.data(), bytes.size(), error)) return std::nullopt;
   }
-  request_delivered_ = false;
-  have_report_ = false;
   if (!pump([&] { return have_report_; }, "command and report", error)) return std::nullopt;
   // What the board must have made of the period: no frame, or no joints, when the line lost them.
-  if (!frame_reaches_board)
-    c.status_mismatches += tick_.status != Status::kNoFrame;
-  else if (!answer_reaches_board)
-    c.status_mismatches += tick_.status != Status::kNoJointReading;
-  else
-    c.status_mismatches += tick_.status == Status::kNoFrame || tick_.status == Status::kNoJointReading;
+  const bool mismatch = !frame_reaches_board ? tick_.status != Status::kNoFrame
+                        : !answer_reaches_board
+                            ? tick_.status != Status::kNoJointReading
+                            : tick_.status == Status::kNoFrame || tick_.status == Status::kNoJointReading;
+  c.status_mismatches += mismatch;
+  // On a sound line that is the host's doing: a step of its world slower than the board's wait.
+  if (mismatch && !(fault_rate_ > 0.0)) {
+    if (error)
+      *error = failure("period " + std::to_string(period_) + ": the board gave " + to_string(tick_.status) +
+                       " though its frame and answer were sent (the host slower than the board's bounded wait?)");
+    return std::nullopt;
+  }
   ++period_;
   return tick_;
 }

@@ -311,6 +311,8 @@ CliParse parse_flags(const V& args, CliOptions& opt, std::string& err) {
   if (opt.compare_host && opt.spec.board_image.empty()) return err = "--compare-host needs --board", CliParse::kError;
   if (opt.spec.board_link_fault_rate > 0.0 && opt.spec.board_image.empty())
     return err = "--link-faults needs --board", CliParse::kError;
+  if (opt.spec.board_link_fault_rate > 0.0 && opt.compare_host)
+    return err = "--compare-host compares a sound line: not with --link-faults", CliParse::kError;
   if (opt.spec.measured_depth && opt.spec.scheme != Scheme::kClassicalIbvs)
     return err = "--depth applies to c-ibvs only", CliParse::kError;
   if (opt.spec.depth_scale != 1.0 && (!is_image_based(opt.spec.scheme) || opt.spec.measured_depth))

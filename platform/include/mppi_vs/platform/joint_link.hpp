@@ -30,8 +30,8 @@
 // bits, so each side gets exactly the other's values; the receiver decides
 // whether they are sane (observe_joints() on the board).
 //
-// Per period the line carries 129 bytes, 11.2 ms of the 20 ms period at
-// 115200 baud (10 bits a byte).
+// Per period the line carries 79 bytes to the board (6.9 ms of the 20 ms
+// period at 115200 baud, 10 bits a byte) and 50 from it (4.3 ms).
 //
 // Pure byte handling: no clock, no I/O, no allocation, bounded work per byte.
 #pragma once

@@ -77,6 +77,7 @@ class BoardLink {
   void deliver_to_joint_controller(const std::uint8_t* f, int len);
   LineFate line_fate(std::vector<std::uint8_t>& frame);
   std::string failure(const std::string& what);
+  bool qemu_running() const;
 
   pid_t qemu_ = -1;
   int joint_fd_ = -1, feature_fd_ = -1;
@@ -85,9 +86,10 @@ class BoardLink {
   platform::joint_link::CommandDecoder commands_;
   platform::joint_link::ReportDecoder reports_;
   std::uint32_t period_ = 0;
-  int requests_seen_ = 0;          // requests 0 .. requests_seen_ - 1 have come (numbers mod 2^16)
-  std::vector<std::uint8_t> raw_;  // the board's bytes not yet in a complete frame
-  bool request_delivered_ = false, have_report_ = false;
+  int requests_seen_ = 0;                            // requests 0 .. requests_seen_ - 1 have come (numbers mod 2^16)
+  std::vector<std::uint8_t> raw_;                    // the board's bytes not yet in a complete frame
+  std::optional<std::uint16_t> delivered_request_;   // the last request the joint controller got
+  bool have_command_ = false, have_report_ = false;  // of the current period, in the raw stream
   BoardTick tick_;
   double fault_rate_ = 0.0;
   Xorshift128Plus rng_;
