@@ -37,11 +37,18 @@ if(MPPI_VS_BUILD_SIM)
   mppi_vs_add_test(test_sim_host sim_host/test_robot_sim.cpp sim_host/test_paper_tasks.cpp
     sim_host/test_mppi_tasks.cpp sim_host/test_scenario_table.cpp sim_host/test_campaign.cpp
     sim_host/test_early_stop.cpp sim_host/test_mppi_paper.cpp sim_host/test_mppi_default.cpp sim_host/test_faults.cpp
-    sim_host/test_qemu_op_count.cpp)
+    sim_host/test_qemu_op_count.cpp sim_host/test_board_link.cpp)
   target_link_libraries(test_sim_host PRIVATE mppi_vs_sim)
+  # The fake board of test_board_link.cpp, on PATH as qemu-system-arm.
+  add_executable(mppi_vs_fake_board sim_host/fake_board.cpp)
+  target_link_libraries(mppi_vs_fake_board PRIVATE mppi_vs_platform mppi_vs_warnings Threads::Threads)
+  set_target_properties(mppi_vs_fake_board PROPERTIES OUTPUT_NAME qemu-system-arm
+                        RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fake_board)
+  add_dependencies(test_sim_host mppi_vs_fake_board)
   target_compile_definitions(test_sim_host PRIVATE
     MPPI_VS_SCENARIO_TABLE="${PROJECT_SOURCE_DIR}/tests/scenario/include/mppi_vs/scenario/task113.inc"
-    MPPI_VS_CAMPAIGN_DATA="${PROJECT_SOURCE_DIR}/sim_host/data/campaign")
+    MPPI_VS_CAMPAIGN_DATA="${PROJECT_SOURCE_DIR}/sim_host/data/campaign"
+    MPPI_VS_FAKE_BOARD_DIR="${CMAKE_CURRENT_BINARY_DIR}/fake_board")
   add_subdirectory(cli)
 endif()
 
