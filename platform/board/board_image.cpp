@@ -88,6 +88,11 @@ bool wait_for(platform::SysTickClock& systick, std::uint32_t max_polls, Done&& d
 }
 }  // namespace
 
+// Called once at the end of every period: the mark at which the timing
+// model's exec-log count (sim_host/scripts/board-cycles.sh) splits the
+// board's work into periods. Outside the step, so not in its compute time.
+extern "C" __attribute__((noinline)) void mppi_vs_period_end() { __asm__ volatile(""); }
+
 extern "C" void mppi_vs_uart0_irq() { g_joint_uart.service(); }
 extern "C" void mppi_vs_uart1_irq() { g_feature_uart.service(); }
 
@@ -127,5 +132,6 @@ int main() {
     clock.start_period(k * kPeriodNs);
     const LoopTick<float> tick = loop.tick();
     g_actuator.report(tick.status, tick.compute_ns);
+    mppi_vs_period_end();
   }
 }

@@ -153,9 +153,16 @@ std::unique_ptr<BoardLink> BoardLink::start(const std::string& image, std::strin
                                          "shift=0,align=off,sleep=off",
                                          "-kernel",
                                          image};
+  std::vector<std::string> all_args = args;
+  // A hook for measurements (sim_host/scripts/board-cycles.sh adds QEMU's exec log): extra
+  // arguments, separated by spaces.
+  if (const char* extra = std::getenv("MPPI_VS_BOARD_QEMU_ARGS")) {
+    std::istringstream words(extra);
+    for (std::string w; words >> w;) all_args.push_back(w);
+  }
   std::vector<char*> argv;
-  argv.reserve(args.size() + 1);
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.reserve(all_args.size() + 1);
+  for (const std::string& a : all_args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
   const int log_fd = ::open(b->log_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   const int null_fd = ::open("/dev/null", O_RDONLY | O_CLOEXEC);
@@ -192,7 +199,11 @@ BoardLink::~BoardLink() {
   if (joint_fd_ >= 0) ::close(joint_fd_);
   if (feature_fd_ >= 0) ::close(feature_fd_);
   if (qemu_ > 0) {
-    ::kill(qemu_, SIGKILL);
+    // SIGTERM lets QEMU flush its logs; SIGKILL if it has not gone in 5 s.
+    ::kill(qemu_, SIGTERM);
+    const auto deadline = Clock::now() + std::chrono::seconds(5);
+    while (qemu_running() && Clock::now() < deadline) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    if (qemu_running()) ::kill(qemu_, SIGKILL);
     int st = 0;
     while (::waitpid(qemu_, &st, 0) < 0 && errno == EINTR) {
     }

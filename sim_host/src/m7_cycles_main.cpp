@@ -6,7 +6,9 @@
 // With --profile FILE, also each guest instruction address's executed
 // instructions and model cycles over the whole log, one "ADDRESS
 // INSTRUCTIONS CYCLES" line each (hex address; sim_host/scripts/m7-profile.sh
-// maps them onto source lines).
+// maps them onto source lines). With --segments-at FUNCTION instead, the
+// counts of each segment of the log between entries into FUNCTION, one line
+// each (sim_host/scripts/board-cycles.sh: the board image's periods).
 #include <cinttypes>
 #include <cstdint>
 #include <cstdio>
@@ -54,8 +56,11 @@ bool write_profile(const std::string& path, const std::map<std::uint32_t, mppi_v
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string report_path, profile_path;
+  std::string report_path, profile_path, segments_at;
   mppi_vs::sim::FlagParser p;
+  p.add_valued("--segments-at", 1, [&segments_at](const mppi_vs::sim::FlagValues& v) {
+    return v.size() == 1 && !v[0].empty() ? (segments_at = v[0], std::string()) : "--segments-at expects a function";
+  });
   p.add_valued("--profile", 1, [&profile_path](const mppi_vs::sim::FlagValues& v) {
     return v.size() == 1 && !v[0].empty() ? (profile_path = v[0], std::string()) : "--profile expects a file name";
   });
@@ -64,9 +69,23 @@ int main(int argc, char** argv) {
   });
   std::string err;
   const auto parsed = p.parse(mppi_vs::sim::FlagValues(argv + 1, argv + argc), err);
+  if (parsed == mppi_vs::sim::CliParse::kOk && !segments_at.empty()) {
+    // One line per segment: the work from one entry of the function to the next.
+    std::ios::sync_with_stdio(false);
+    const auto segments = mppi_vs::sim::count_ops_by_segment(std::cin, segments_at);
+    std::printf("segment instructions fdiv_sqrt_f32 fdiv_sqrt_f64 idiv model_cycles\n");
+    for (std::size_t i = 0; i < segments.size(); ++i) {
+      const auto& c = segments[i];
+      std::printf("%zu %" PRIu64 " %" PRIu64 " %" PRIu64 " %" PRIu64 " %.0f\n", i, c.instructions, c.fdiv32 + c.fsqrt32,
+                  c.fdiv64 + c.fsqrt64, c.idiv, mppi_vs::sim::m7_cycles(c));
+    }
+    return 0;
+  }
   if (parsed != mppi_vs::sim::CliParse::kOk || report_path.empty()) {
     if (!err.empty()) std::fprintf(stderr, "mppi_vs_m7_cycles: %s\n", err.c_str());
-    std::fprintf(stderr, "usage: mppi_vs_m7_cycles --report IMAGE_OUTPUT [--profile FILE] < QEMU_EXEC_LOG\n");
+    std::fprintf(stderr,
+                 "usage: mppi_vs_m7_cycles --report IMAGE_OUTPUT [--profile FILE] < QEMU_EXEC_LOG\n"
+                 "       mppi_vs_m7_cycles --segments-at FUNCTION < QEMU_EXEC_LOG\n");
     return parsed == mppi_vs::sim::CliParse::kHelp ? 0 : 2;
   }
   std::ios::sync_with_stdio(false);  // tens of millions of log lines
