@@ -247,6 +247,30 @@ int histograms(const std::string& prefix, const std::vector<std::string>& inputs
   return 0;
 }
 
+// The board's worst period of each episode run with --board (the JSON lines'
+// board.compute_max_ms), 12 bins over their range.
+int board_timing(const std::string& out, const std::vector<std::string>& inputs) {
+  std::vector<EpisodeRecord> records;
+  std::string err;
+  if (!read_records(inputs, records, err)) return std::fprintf(stderr, "mppi_vs_plot: %s\n", err.c_str()), 1;
+  std::vector<double> worst;
+  for (const EpisodeRecord& r : records)
+    if (r.board) worst.push_back(r.board->max_ms);
+  if (worst.empty()) return std::fprintf(stderr, "mppi_vs_plot: no episode with board timing\n"), 1;
+  const auto [lo, hi] = std::minmax_element(worst.begin(), worst.end());
+  const int n_bins = 12;
+  const double bin = std::max((*hi - *lo) / n_bins, 1e-6);
+  std::vector<int> counts(n_bins, 0);
+  for (double x : worst) ++counts[static_cast<std::size_t>(std::min(n_bins - 1, static_cast<int>((x - *lo) / bin)))];
+  SvgChart c("The board's worst period per episode, " + std::to_string(worst.size()) +
+                 " episodes (instructions at 600 MHz; budget 16 ms)",
+             "worst compute time of an episode [ms]", "episodes");
+  c.integer_y();
+  for (int i = 0; i < n_bins; ++i)
+    c.add_bar(*lo + i * bin, *lo + (i + 1) * bin, counts[static_cast<std::size_t>(i)], kColors[0]);
+  return write_file(out, c.svg()) ? 0 : 1;
+}
+
 // overlay's runs: LABEL=TRAJ.csv each.
 int overlay(const std::string& prefix, const std::vector<std::string>& runs, bool pc2) {
   std::vector<std::pair<std::string, Table>> tables;
@@ -282,12 +306,14 @@ int plot_main(int argc, char** argv) {
       "Usage: mppi_vs_plot task TRAJ.csv OUT_PREFIX [pc2]\n"
       "       mppi_vs_plot overlay OUT_PREFIX [--pc2] LABEL=TRAJ.csv...\n"
       "       mppi_vs_plot histogram OUT_PREFIX [--by-test | --by-file] FILE.jsonl...\n"
+      "       mppi_vs_plot board-timing OUT.svg FILE.jsonl...\n"
       "task: image-point trajectories (with the image border and the desired points), the camera's 3D\n"
       "trajectory, the six velocity components and the camera pose (joint-limit stops shaded) and the\n"
       "feature error, from mppi_vs_sim --trajectory.\n"
       "overlay: the image trajectories and camera paths of several runs of one task, one colour each.\n"
       "histogram: the convergence-time histogram of each scheme's (or test's, or file's) successful campaign\n"
-      "episodes.\n";
+      "episodes.\n"
+      "board-timing: the histogram of the board's worst period per episode of a campaign run with --board.\n";
   CLI::App app;
   app.require_subcommand(1);
   std::string traj, prefix, desired;
@@ -307,6 +333,9 @@ int plot_main(int argc, char** argv) {
   histogram->add_flag("--by-file", by_file)->excludes(by_test_flag);
   histogram->add_option("prefix", prefix)->required();
   histogram->add_option("files", files)->required();
+  CLI::App* board = app.add_subcommand("board-timing");
+  board->add_option("out", prefix)->required();
+  board->add_option("files", files)->required();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -314,6 +343,7 @@ int plot_main(int argc, char** argv) {
     return e.get_exit_code() == 0 ? 0 : 2;
   }
   if (histogram->parsed()) return histograms(prefix, files, by_test, by_file);
+  if (board->parsed()) return board_timing(prefix, files);
   if (over->parsed()) return overlay(prefix, files, pc2);
   return task_plots(traj, prefix, desired == "pc2");
 }
