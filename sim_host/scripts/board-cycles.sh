@@ -26,13 +26,23 @@ wait "$tool"
 python3 - "$dir/trajectory.csv" "$dir/segments" "$out-periods.csv" <<'PY'
 import csv, sys
 traj = list(csv.DictReader(open(sys.argv[1])))
-seg = [l.split() for l in open(sys.argv[2]).read().splitlines()[1:]]
-# Segment k is period k (segment 0 also holds the start-up); the last is the wait the run was stopped in.
-if len(seg) < len(traj):
-    sys.exit(f"{len(seg)} segments in the exec log for {len(traj)} periods")
+# An interrupt inside mppi_vs_period_end() makes a second entry into it: a
+# segment of the handler alone. A period is millions of instructions, so a
+# segment under 1 M belongs to the one before it.
+seg = []
+for line in open(sys.argv[2]).read().splitlines()[1:]:
+    f = [float(x) for x in line.split()]
+    if seg and f[1] < 1e6:
+        seg[-1] = [a + b for a, b in zip(seg[-1], f)]
+    else:
+        seg.append(f)
+# Segment k is period k (segment 0 also holds the start-up); after them the
+# wait the run was stopped in (merged into the last period if short: no divides).
+if len(seg) not in (len(traj), len(traj) + 1):
+    sys.exit(f"{len(seg)} segments in the exec log for {len(traj)} periods (and the wait after them)")
 rows = []
 for k, t in enumerate(traj):
-    instr, cycles = int(seg[k][1]), float(seg[k][5])
+    instr, cycles = seg[k][1], seg[k][5]
     stall_ms = (cycles - instr) / 600e3
     compute_ms = float(t["compute_ms"])
     rows.append((k, compute_ms, stall_ms, compute_ms + stall_ms))
