@@ -327,7 +327,15 @@ bool BoardLink::take_frames(std::string* error) {
     }
     if (raw_.size() - at < static_cast<std::size_t>(len)) break;
     if (jl::crc16(f + 2, len - 4) != platform::link::detail::get_u16(f + len - 2)) {
-      if (error) *error = failure("a frame from the board failed its CRC");
+      if (error) {
+        std::string hex;
+        char b[4];
+        for (std::size_t i = at; i < raw_.size() && i < at + 2 * static_cast<std::size_t>(len); ++i) {
+          std::snprintf(b, sizeof b, "%02x ", raw_[i]);
+          hex += b;
+        }
+        *error = failure("period " + std::to_string(period_) + ": a frame from the board failed its CRC: " + hex);
+      }
       return false;
     }
     const std::uint16_t seq = platform::link::detail::get_u16(f + 3);

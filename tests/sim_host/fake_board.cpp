@@ -10,6 +10,8 @@
 //   bad_crc     sends request 0 with its CRC broken
 //   no_command  answers request 0 with a report but no command
 //   silent      connects and sends nothing
+//   sync_in_payload  as good, but its commands' vx has the bits 0x3F015AA5:
+//               the bytes A5 5A 01 of a request's start inside a command
 #include <poll.h>
 #include <sys/socket.h>
 #include <sys/un.h>
@@ -126,7 +128,12 @@ int main(int argc, char** argv) {
     }
     request(joint, static_cast<std::uint16_t>(k + 1));
     std::uint8_t command[jl::kCommandBytes];
-    jl::encode_command(k, mppi_vs::Vec6<float>::Zero(), command);
+    mppi_vs::Vec6<float> v = mppi_vs::Vec6<float>::Zero();
+    if (mode == "sync_in_payload") {
+      const std::uint32_t bits = 0x3F015AA5u;
+      std::memcpy(&v(0), &bits, sizeof bits);
+    }
+    jl::encode_command(k, v, command);
     send_frame(joint, command);
     send_frame(joint, report);
     ++k;

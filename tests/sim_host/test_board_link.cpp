@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <cstring>
 #include <string>
 
 #include "mppi_vs/sim/board_link.hpp"
@@ -57,6 +58,24 @@ TEST(BoardLink, AGoodBoardsPeriodsComeBackInOrder) {
     ASSERT_TRUE(t) << k << ": " << err;
     EXPECT_EQ(t->status, Status::kOk);
     EXPECT_EQ(t->compute_ns, 1000u);
+  }
+}
+
+// The board's frames are taken by their boundaries: a request's start
+// inside a command's payload is no frame (an earlier host side refused it as
+// a bad CRC, in one campaign episode in 120).
+TEST(BoardLink, AFrameStartInsideAPayloadIsNoFrame) {
+  FakeBoard fake("sync_in_payload");
+  std::string err;
+  auto b = started(err);
+  ASSERT_TRUE(b) << err;
+  for (std::uint32_t k = 0; k < 3; ++k) {
+    const FeatureFrame<float> f = frame(k);
+    const auto t = b->period(&f, Vec6<double>::Zero(), Vec6<float>::Zero(), &err);
+    ASSERT_TRUE(t) << k << ": " << err;
+    std::uint32_t bits = 0;
+    std::memcpy(&bits, &t->command(0), sizeof bits);
+    EXPECT_EQ(bits, 0x3F015AA5u);
   }
 }
 
