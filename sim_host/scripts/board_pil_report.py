@@ -69,8 +69,11 @@ def main():
     print("\nWorst period per episode (histogram):\n")
     print("| worst period [ms] | episodes | |")
     print("|---|---|---|")
+    scale = max(counts) / 40 if max(counts) > 40 else 1  # bars of at most 40 characters
     for i, c in enumerate(counts):
-        print(f"| {lo + i * width:.3f} - {lo + (i + 1) * width:.3f} | {c} | {'#' * c} |")
+        print(f"| {lo + i * width:.3f} - {lo + (i + 1) * width:.3f} | {c} | {'#' * round(c / scale)} |")
+    slowest = max(eps, key=lambda r: r["board"]["compute_max_ms"])
+    print(f"\nThe slowest period: pose {slowest['pose']}, {slowest['board']['compute_max_ms']:.3f} ms.")
 
 
 if __name__ == "__main__":
