@@ -35,7 +35,7 @@ using namespace mppi_vs;
 // worth, 512 bytes (IrqCmsdkUart). MPPI_VS_JOINT_LINK_RX_RING overrides it,
 // to see the image fail with a ring too small for the stream.
 #ifndef MPPI_VS_JOINT_LINK_RX_RING
-#define MPPI_VS_JOINT_LINK_RX_RING 4096
+#define MPPI_VS_JOINT_LINK_RX_RING 8192
 #endif
 constexpr std::uint32_t kRxRingBytes = MPPI_VS_JOINT_LINK_RX_RING;
 using Uart = platform::IrqCmsdkUart<kRxRingBytes>;
