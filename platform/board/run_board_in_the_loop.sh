@@ -2,8 +2,9 @@
 # The board in the loop (mppi_vs_sim --board, docs/targets.md), as tests:
 #   run_board_in_the_loop.sh identical SIM IMAGE POSES_FILE ID...
 #     each pose (poses.csv ids; 113 is the paper's task #113) for 6 s (300
-#     periods) on the board image under QEMU and on the host: every period's
-#     command bits and status and the summary must be identical
+#     periods; task #113 12 s, 600, through its convergence at 9.9 s, and
+#     it must succeed) on the board image under QEMU and on the host: every
+#     period's command bits and status and the summary must be identical
 #     (--compare-host prints IDENTICAL, else the first differing period).
 #   run_board_in_the_loop.sh deadline SIM TIGHT_IMAGE POSES_FILE ID
 #     the image built with a budget below its step's time, for 2 s: every
@@ -30,14 +31,22 @@ pose_of() {
   echo "$p"
 }
 field() { grep -o "\"$1\":[^,}]*" <<<"$2" | head -1 | cut -d: -f2; }
+tmp=$(mktemp)
+trap 'rm -f "$tmp" "$tmp.summary"' EXIT
 case $mode in
   identical)
     for id in "$@"; do
+      duration=6 periods=300
+      [ "$id" = 113 ] && duration=12 periods=600
       # shellcheck disable=SC2046  # the six numbers of the pose
-      verdict=$("$sim" "${task[@]}" --init $(pose_of "$id") --duration 6 --board "$image" --compare-host 2>&1 >/dev/null) ||
-        { echo "pose $id: $verdict"; exit 1; }
-      echo "pose $id: $verdict"
-      grep -q "^IDENTICAL: 300 periods" <<<"$verdict" || exit 1
+      "$sim" "${task[@]}" --init $(pose_of "$id") --duration $duration --board "$image" --compare-host \
+        2>"$tmp" >"$tmp.summary" || { echo "pose $id: $(cat "$tmp")"; exit 1; }
+      echo "pose $id: $(cat "$tmp")"
+      grep -q "^IDENTICAL: $periods periods" "$tmp" || exit 1
+      if [ "$id" = 113 ]; then
+        [ "$(field success "$(cat "$tmp.summary")")" = true ] || { echo "task #113 did not succeed on the board"; exit 1; }
+        echo "task #113 on the board: success, convergence $(field convergence_time_s "$(cat "$tmp.summary")") s"
+      fi
     done ;;
   deadline)
     id=$1

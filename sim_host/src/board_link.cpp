@@ -385,7 +385,6 @@ void BoardLink::deliver_to_joint_controller(const std::uint8_t* f, int len) {
     if (commands_.feed(b) == jl::CommandDecoder::Event::kFrame &&
         commands_.sequence() == static_cast<std::uint16_t>(period_))
       tick_.command = commands_.twist();
-    (void)reports_.feed(b);  // the joint controller reads reports as it likes; the simulator took the raw one
   }
 }
 

@@ -63,8 +63,6 @@ class LinkFeatureSensor {
     ++stats_.delivered;
     return true;
   }
-  /// Whether a frame is waiting for the next read().
-  bool pending() const { return pending_; }
 
   /// The last target received and its seed, false if none has come.
   bool read_target(VisualTarget<float>& t, std::uint64_t& seed) {

@@ -84,7 +84,6 @@ class BoardLink {
   std::string dir_, log_path_;
   platform::joint_link::RequestDecoder requests_;
   platform::joint_link::CommandDecoder commands_;
-  platform::joint_link::ReportDecoder reports_;
   std::uint32_t period_ = 0;
   int requests_seen_ = 0;                            // requests 0 .. requests_seen_ - 1 have come (numbers mod 2^16)
   std::vector<std::uint8_t> raw_;                    // the board's bytes not yet in a complete frame
