@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mppi_vs/sim/campaign.hpp"
+#include "mppi_vs/sim/report.hpp"
 #include "mppi_vs/sim/text_numbers.hpp"
 
 namespace mppi_vs::sim {
@@ -71,6 +72,7 @@ EpisodeRecord make_record(const EpisodeKey& key, const TaskSpec& spec, const Epi
   e.max_abs_v = r.max_abs_v;
   e.max_abs_w = r.max_abs_w;
   e.faulted_steps = r.faulted_steps;
+  e.feature_path = r.feature_path;
   e.wall_s = wall_s;
   e.extra = extra;
   e.board = r.board;
@@ -97,6 +99,7 @@ std::string to_json_line(const EpisodeRecord& r) {
   j["max_abs_v"] = to_9_digits(r.max_abs_v);
   j["max_abs_w"] = to_9_digits(r.max_abs_w);
   j["faulted_steps"] = r.faulted_steps;
+  if (r.feature_path) j["feature_path"] = feature_path_json(*r.feature_path);
   if (!r.extra.empty()) j["extra"] = r.extra;      // only when set: the paper-parameter lines have none
   j["wall_s"] = std::round(r.wall_s * 1e3) / 1e3;  // [s], to the millisecond
   if (r.board)
@@ -136,6 +139,11 @@ bool parse_json_line(const std::string& line, EpisodeRecord& r) {
         !get_int(b, "overruns", bt.overruns))
       return false;
     r.board = bt;
+  }
+  if (j.contains("feature_path")) {
+    FeaturePathCounts c;
+    if (!parse_feature_path(j["feature_path"], c)) return false;
+    r.feature_path = c;
   }
   if (j.contains("commands_finite") &&
       !(get_bool(j, "commands_finite", r.commands_finite) && get_double(j, "max_abs_v", r.max_abs_v) &&

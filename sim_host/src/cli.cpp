@@ -217,12 +217,50 @@ void add_fault_flags(FlagParser& p, CliOptions& o) {
     return set_if(ok, "--noise-burst expects START DURATION [s] PX, all >= 0");
   });
   p.add_valued("--occlude", 3, [&o](const V& v) {
-    double b[3];
-    const bool ok =
-        numbers(v, 3, b) && (b[0] == 1 || b[0] == 2 || b[0] == 3 || b[0] == 4) && b[1] >= 0.0 && b[2] >= 0.0;
-    if (ok) o.spec.faults.occluded_point = static_cast<int>(b[0]) - 1;
-    if (ok) o.spec.faults.occlusion_start_s = b[1], o.spec.faults.occlusion_duration_s = b[2];
-    return set_if(ok, "--occlude expects POINT (1..4) START DURATION [s]");
+    // POINTS: one digit per point, 1..4, e.g. 1 or 12.
+    unsigned mask = 0;
+    bool ok = v.size() == 3 && !v[0].empty() && v[0].size() <= 4;
+    for (std::size_t k = 0; ok && k < v[0].size(); ++k) {
+      ok = v[0][k] >= '1' && v[0][k] <= '4';
+      if (ok) mask |= 1u << static_cast<unsigned>(v[0][k] - '1');
+    }
+    double b[2];
+    ok = ok && parse_double(v[1], b[0]) && parse_double(v[2], b[1]) && b[0] >= 0.0 && b[1] >= 0.0;
+    if (ok) o.spec.faults.occluded_mask = mask, o.spec.faults.occlusion_start_s = b[0];
+    if (ok) o.spec.faults.occlusion_duration_s = b[1];
+    return set_if(ok, "--occlude expects POINTS (digits 1..4, e.g. 1 or 12) START DURATION [s]");
+  });
+  p.add_switch("--no-prediction", [&o] { o.spec.prediction.enabled = false; });
+  p.add_valued("--prediction-bounds", 2, [&o](const V& v) {
+    double b[2];
+    const bool ok = numbers(v, 2, b) && b[0] >= 0.0 && b[0] <= 1.0 && b[1] >= 0.0 && b[1] <= 10.0;
+    if (ok) o.spec.prediction.max_bridge_s = static_cast<float>(b[0]);
+    if (ok) o.spec.prediction.max_hidden_s = static_cast<float>(b[1]);
+    return set_if(ok, "--prediction-bounds expects BRIDGE [0, 1] HIDDEN [0, 10] [s]");
+  });
+  p.add_valued("--gate", 1, [&o](const V& v) {
+    double x = 0.0;
+    const bool ok = number(v, x) && x >= 0.0 && x <= 1e4;
+    if (ok) o.spec.prediction.gate_px = static_cast<float>(x);
+    return set_if(ok, "--gate expects a radius in [0, 1e4] px (0: no gate)");
+  });
+  p.add_valued("--max-frame-age", 1, [&o](const V& v) {
+    double x = 0.0;
+    const bool ok = number(v, x) && x >= 0.0 && x <= 0.3;
+    if (ok) o.spec.max_frame_age_s = x;
+    return set_if(ok, "--max-frame-age expects [0, 0.3] s (0: no bound)");
+  });
+  p.add_valued("--actuator-lag", 1, [&o](const V& v) {
+    double x = 0.0;
+    const bool ok = number(v, x) && x >= 0.0 && x <= 1.0;
+    if (ok) o.spec.robot.lag_s = x;
+    return set_if(ok, "--actuator-lag expects a time constant in [0, 1] s (0: none)");
+  });
+  p.add_valued("--accel-max", 2, [&o](const V& v) {
+    double b[2];
+    const bool ok = numbers(v, 2, b) && b[0] > 0.0 && b[1] > 0.0;
+    if (ok) o.spec.robot.accel_v = b[0], o.spec.robot.accel_w = b[1];
+    return set_if(ok, "--accel-max expects A [m/s^2] W [rad/s^2], both > 0");
   });
 }
 

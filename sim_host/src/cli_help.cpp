@@ -52,10 +52,27 @@ Faults of the feature path (none by default):
   --latency N         frames arrive N periods after capture
   --noise-burst START DURATION PX
                       uniform noise +-PX on every pixel during the window [s]
-  --occlude POINT START DURATION
-                      point 1..4 is not tracked during the window [s]
-  A frame that does not come, comes too late (older than 100 ms) or has a
-  lost point makes the controller command zero velocity that period.
+  --occlude POINTS START DURATION
+                      the points (digits 1..4: 1, or 12 for two) are not
+                      tracked during the window [s]
+  MPPI servos on its prediction (docs/reliability.md): a late frame is moved
+  to now through the executed twists, a period without a frame is bridged
+  for up to 0.2 s, one or two hidden points are predicted for up to 4 s, a
+  point 6 px or more from its prediction is untracked for the period; past
+  a bound it commands zero. The classical laws command zero at once on a
+  missing frame or a hidden point, and servo a late frame as it is.
+  --no-prediction     MPPI as the classical laws (the ablation)
+  --prediction-bounds BRIDGE HIDDEN
+                      the two bounds [s] (default 0.2 4)
+  --gate PX           the gate's radius (default 6; 0: none), growing by
+                      20 px/s while a point is not measured
+  --max-frame-age S   frames older than S are refused (default 0.2, at most
+                      0.3: the prediction's history)
+
+The robot's response (ideal by default):
+  --actuator-lag TAU  the executed twist follows the command with a
+                      first-order lag of time constant TAU [s]
+  --accel-max A W     and changes by at most A [m/s^2], W [rad/s^2]
 
 MPPI (defaults: --profile default):
   --profile default|paper
@@ -156,7 +173,12 @@ joint_limit_stop_steps (steps stopped on a limit, also when the controller
 got away), success,
 final_translation_error_m, final_rotation_error_deg, steps, and over every
 command: commands_finite, max_abs_v, max_abs_w [m/s, rad/s], faulted_steps
-(periods whose status was not ok).
+(periods whose status was not ok), feature_path (faulted_by_status: those
+periods by status, e.g. frame_too_old; late_frames, bridged_periods,
+predicted_points: periods servoed on a late frame moved to now, on the
+prediction alone, with hidden points predicted; gated_points;
+zero_commands_bridged; max_dv, max_dw: the largest change of a command
+component between periods [m/s, rad/s]).
 
 Exit status: 0 on a completed run (whatever its outcome), 2 on bad arguments
 or an initial pose that cannot be reached or does not see all four points,

@@ -8,7 +8,9 @@ template <class Law>
 struct ClassicalController final : HostController {
   Law law;
   Status reset(const FeatureFrame<float>& f) override { return law.reset(f); }
-  Status step(const FeatureFrame<float>& f, Vec6<float>& v, const Deadline& d) override { return law.step(f, v, d); }
+  Status step(const FeatureFrame<float>& f, std::uint64_t, Vec6<float>& v, const Deadline& d) override {
+    return law.step(f, v, d);
+  }
   void observe_applied_twist(const Vec6<float>& v) override { law.observe_applied_twist(v); }
 };
 

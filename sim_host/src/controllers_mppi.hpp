@@ -22,9 +22,11 @@ struct MppiHostController final : HostController {
   platform::ThreadPool pool;
   explicit MppiHostController(int threads) : pool(threads) {}
   Status reset(const FeatureFrame<float>& f) override { return law.reset(f); }
-  Status step(const FeatureFrame<float>& f, Vec6<float>& v, const Deadline& d) override {
-    return law.step(f, v, pool, d);
+  Status step(const FeatureFrame<float>& f, std::uint64_t now_ns, Vec6<float>& v, const Deadline& d) override {
+    return law.step(f, now_ns, v, pool, d);
   }
+  Status bridge(Status why, Vec6<float>& v, const Deadline& d) override { return law.bridge(why, v, pool, d); }
+  PredictionReport prediction() const override { return law.prediction(); }
   void observe_applied_twist(const Vec6<float>& v) override { law.observe_applied_twist(v); }
   Status observe_joints(const afma6::Joints<double>& q) override { return law.observe_joints(q); }
   double effective_samples() const override { return static_cast<double>(law.core().stats().effective_samples); }
@@ -37,8 +39,8 @@ template <class Model, int K, int T>
 std::unique_ptr<HostController> build(const TaskSpec& spec, const Model& model, const CameraIntrinsics<float>& cam_hat,
                                       std::string* error) {
   auto c = std::make_unique<MppiHostController<Model, K, T>>(spec.mppi.threads);
-  if (c->law.configure(mppi_params(spec), model, cam_hat) != Status::kOk) {
-    if (error) *error = "invalid MPPI parameters";
+  if (c->law.configure(mppi_params(spec), model, cam_hat, spec.prediction) != Status::kOk) {
+    if (error) *error = "invalid MPPI or prediction parameters";
     return nullptr;
   }
   return c;

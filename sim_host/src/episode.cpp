@@ -63,6 +63,24 @@ void note_command(const Vec6<double>& v, Status s, EpisodeResult& r) {
   r.max_abs_v = std::max(r.max_abs_v, v.head<3>().cwiseAbs().maxCoeff());
   r.max_abs_w = std::max(r.max_abs_w, v.tail<3>().cwiseAbs().maxCoeff());
   r.faulted_steps += s != Status::kOk;
+  if (s != Status::kOk) ++r.feature_path.faulted_by_status[to_string(s)];
+}
+
+// The period's use of the feature path, and the change from the last command.
+void note_feature_path(const LoopTick<float>& tick, const Vec6<double>& v, const Vec6<double>& v_last,
+                       FeaturePathCounts& c) {
+  const PredictionReport& p = tick.prediction;
+  if (tick.status == Status::kOk) {
+    const bool bridged = p.periods_bridged > 0;
+    c.bridged_periods += bridged;
+    c.late_frames += !bridged && p.frame_age > 0;
+    c.predicted_points += !bridged && p.predicted_mask != 0u;
+    c.zero_commands_bridged += bridged && v.isZero(0.0);
+  }
+  c.gated_points += static_cast<int>(std::bitset<kNumPoints>(p.gated_mask).count());
+  const Vec6<double> d = (v - v_last).cwiseAbs();
+  c.max_dv = std::max(c.max_dv, d.head<3>().maxCoeff());
+  c.max_dw = std::max(c.max_dw, d.tail<3>().maxCoeff());
 }
 
 // Early-stop bookkeeping (run_episode's comment): consecutive steps at the
@@ -124,8 +142,8 @@ class ControllerSide {
 // The firmware's control loop on the host, over mailbox ports.
 class HostSide final : public ControllerSide {
  public:
-  explicit HostSide(std::unique_ptr<HostController> c)
-      : controller_(std::move(c)), loop_(*controller_, clock_, sensor_, actuator_, encoder_) {}
+  HostSide(std::unique_ptr<HostController> c, const LoopConfig& config)
+      : controller_(std::move(c)), loop_(*controller_, clock_, sensor_, actuator_, encoder_, config) {}
   std::optional<LoopTick<float>> period(const std::optional<FeatureFrame<float>>& frame, std::uint64_t start_ns,
                                         const Vec6<double>& q, std::string*) override {
     if (frame) sensor_.post(*frame);
@@ -218,7 +236,10 @@ bool set_up(const TaskSpec& spec, const ControllerFactory& make, World& w, std::
   const auto cam_hat = cam.with_errors(e.df, e.drho_u, e.drho_v, e.du0, e.dv0).cast<float>();
   auto controller = make(spec, to_float(w.target), cam_hat, error);
   if (!controller) return false;
-  w.side = std::make_unique<HostSide>(std::move(controller));
+  LoopConfig loop;
+  if (spec.max_frame_age_s)
+    loop.guard.max_age_ns = static_cast<std::uint64_t>(std::llround(*spec.max_frame_age_s * 1e9));
+  w.side = std::make_unique<HostSide>(std::move(controller), loop);
   return true;
 }
 
@@ -260,6 +281,7 @@ std::optional<EpisodeResult> run_episode(const TaskSpec& spec, const ControllerF
   settling.hold = static_cast<int>(std::lround(spec.early_stop_hold_s / spec.dt));
   settling.deterministic_law = !is_mppi(spec.scheme) && !(spec.noise.pixel_px > 0.0 || spec.noise.point_m > 0.0);
   unsigned points_out_mask = 0;
+  Vec6<double> v_last = Vec6<double>::Zero();
   for (int k = 0; k < n_steps; ++k) {
     const Pose<double> oMc = w.robot.camera_pose();
     const CameraView view = w.camera.view(oMc);
@@ -288,6 +310,8 @@ std::optional<EpisodeResult> run_episode(const TaskSpec& spec, const ControllerF
     overruns += tick.status == Status::kDeadlineOverrun;
     const Vec6<double> v_c = tick.command.cast<double>();
     note_command(v_c, tick.status, r);
+    note_feature_path(tick, v_c, v_last, r.feature_path);
+    v_last = v_c;
     const RobotStepReport rep = w.robot.step(v_c, spec.dt);
     w.side->report_applied(w.robot.applied_camera_twist().cast<float>());
     r.joint_limit_stop_steps += rep.joint_limit_stop;

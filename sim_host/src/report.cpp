@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
+#include <type_traits>
 
 #include "mppi_vs/sim/text_numbers.hpp"
 
@@ -19,6 +20,39 @@ std::string num(double x) {
 const char* flag(bool b) { return b ? "1" : "0"; }
 
 }  // namespace
+
+nlohmann::json feature_path_json(const FeaturePathCounts& c) {
+  nlohmann::json j;
+  j["faulted_by_status"] = c.faulted_by_status;
+  j["late_frames"] = c.late_frames;
+  j["bridged_periods"] = c.bridged_periods;
+  j["predicted_points"] = c.predicted_points;
+  j["gated_points"] = c.gated_points;
+  j["zero_commands_bridged"] = c.zero_commands_bridged;
+  j["max_dv"] = to_9_digits(c.max_dv);
+  j["max_dw"] = to_9_digits(c.max_dw);
+  return j;
+}
+
+bool parse_feature_path(const nlohmann::json& j, FeaturePathCounts& c) {
+  c = FeaturePathCounts{};
+  if (!j.is_object()) return false;
+  const auto by = j.find("faulted_by_status");
+  if (by == j.end() || !by->is_object()) return false;
+  for (auto it = by->begin(); it != by->end(); ++it) {
+    if (!it->is_number_integer()) return false;
+    c.faulted_by_status[it.key()] = it->get<int>();
+  }
+  const auto get = [&j](const char* key, auto& out) {
+    const auto f = j.find(key);
+    if (f == j.end() || !f->is_number()) return false;
+    out = f->get<std::remove_reference_t<decltype(out)>>();
+    return true;
+  };
+  return get("late_frames", c.late_frames) && get("bridged_periods", c.bridged_periods) &&
+         get("predicted_points", c.predicted_points) && get("gated_points", c.gated_points) &&
+         get("zero_commands_bridged", c.zero_commands_bridged) && get("max_dv", c.max_dv) && get("max_dw", c.max_dw);
+}
 
 std::string summary_json(const TaskSpec& spec, const EpisodeResult& r) {
   nlohmann::ordered_json j;  // the fields in this order
@@ -47,6 +81,7 @@ std::string summary_json(const TaskSpec& spec, const EpisodeResult& r) {
   j["max_abs_v"] = to_9_digits(r.max_abs_v);
   j["max_abs_w"] = to_9_digits(r.max_abs_w);
   j["faulted_steps"] = r.faulted_steps;
+  j["feature_path"] = feature_path_json(r.feature_path);
   j["max_compute_ms"] = to_9_digits(r.max_compute_ms);
   j["duration_s"] = to_9_digits(spec.duration_s);
   if (r.board) {

@@ -13,6 +13,7 @@ bool RobotSim::set_camera_pose(const Pose<double>& oMc) {
   if (!ik.ok) return false;
   q_ = ik.q;
   qdot_.setZero();
+  v_tracked_.setZero();
   joint_on_limit_ = -1;
   return true;
 }
@@ -34,9 +35,23 @@ afma6::Joints<double> RobotSim::joint_rates_for(const Vec6<double>& v_c) const {
   return qdot * scale;
 }
 
+Vec6<double> RobotSim::tracked_twist(const Vec6<double>& v_c, double dt) {
+  const bool lag = params_.lag_s > 0.0;
+  const bool bounded = std::isfinite(params_.accel_v) || std::isfinite(params_.accel_w);
+  if (!lag && !bounded) return v_c;  // the ideal robot: joint_rates_for saturates it, as before
+  const Vec6<double> v = saturate_twist_scaled<double>(v_c, params_.v_max, params_.w_max);
+  Vec6<double> d = v - v_tracked_;
+  if (lag) d *= 1.0 - std::exp(-dt / params_.lag_s);
+  for (int j = 0; j < 6; ++j) {
+    const double a = (j < 3 ? params_.accel_v : params_.accel_w) * dt;
+    d(j) = std::fmin(std::fmax(d(j), -a), a);
+  }
+  return v_tracked_ += d;
+}
+
 RobotStepReport RobotSim::step(const Vec6<double>& v_c, double dt) {
   RobotStepReport report;
-  qdot_ = joint_rates_for(v_c);
+  qdot_ = joint_rates_for(tracked_twist(v_c, dt));
   v_applied_.setZero();
   const auto& lim = params_.limits;
   if (joint_on_limit_ >= 0) {
@@ -45,6 +60,7 @@ RobotStepReport RobotSim::step(const Vec6<double>& v_c, double dt) {
     const bool outward = at_min ? qdot_(j) < 0.0 : qdot_(j) > 0.0;
     if (outward) {  // the Afma6 controller stops every joint
       qdot_.setZero();
+      v_tracked_.setZero();
       report.joint_limit_stop = true;
       report.limit_joint = j;
       return report;

@@ -64,8 +64,20 @@ cli_bad(${sim} mppi_sigma_reading "--sigma-reading expects std-cost, std or vari
 cli_bad(${sim} mppi_vmax_0 "--vmax expects a number > 0" --scheme mppi-ibvs ${task113} --vmax 0)
 cli_bad(${sim} mppi_weighting "--weighting expects whole or cost-to-go" --scheme mppi-ibvs ${task113} --weighting best)
 cli_bad(${sim} mppi_lambda_range "--lambda-range expects 0 < LO <= HI" --scheme mppi-ibvs ${task113} --lambda-range 2 1)
-cli_bad(${sim} mppi_occlude_5 "--occlude expects POINT (1..4) START DURATION [s]" --scheme mppi-ibvs ${task113}
-        --occlude 5 1 1)
+cli_bad(${sim} mppi_occlude_5 "--occlude expects POINTS (digits 1..4, e.g. 1 or 12) START DURATION [s]"
+        --scheme mppi-ibvs ${task113} --occlude 5 1 1)
+cli_bad(${sim} mppi_occlude_12345 "--occlude expects POINTS (digits 1..4, e.g. 1 or 12) START DURATION [s]"
+        --scheme mppi-ibvs ${task113} --occlude 12345 1 1)
+cli_bad(${sim} prediction_bounds "--prediction-bounds expects BRIDGE [0, 1] HIDDEN [0, 10] [s]" --scheme mppi-ibvs
+        ${task113} --prediction-bounds 2 1)
+cli_bad(${sim} gate_negative "--gate expects a radius in [0, 1e4] px (0: no gate)" --scheme mppi-ibvs ${task113}
+        --gate -1)
+cli_bad(${sim} max_frame_age "--max-frame-age expects [0, 0.3] s (0: no bound)" --scheme mppi-ibvs ${task113}
+        --max-frame-age 0.5)
+cli_bad(${sim} actuator_lag "--actuator-lag expects a time constant in [0, 1] s (0: none)" --scheme mppi-ibvs
+        ${task113} --actuator-lag -0.1)
+cli_bad(${sim} accel_max "--accel-max expects A [m/s^2] W [rad/s^2], both > 0" --scheme mppi-ibvs ${task113}
+        --accel-max 0 1)
 # A later flag overrides an earlier one, and a profile is applied before
 # every flag wherever it stands: the same run, the same summary.
 add_test(NAME cli.mppi_flags_in_command_line_order_and_profile_first COMMAND sh -c

@@ -114,9 +114,12 @@ const FrameCase kFrameCases[] = {
 
 }  // namespace
 
+// Without prediction: the policy of the classical laws.
 TEST(BadInput, EveryFrameCaseHasItsStatusASafeCommandAndRecovery) {
   Rig rig;
-  ASSERT_EQ(rig.controller.configure(bounded_params(), model(), CameraIntrinsics<float>::paper()), Status::kOk);
+  FramePredictionParams off;
+  off.enabled = false;
+  ASSERT_EQ(rig.controller.configure(bounded_params(), model(), CameraIntrinsics<float>::paper(), off), Status::kOk);
   ASSERT_EQ(rig.tick_with(rig.good_frame()).status, Status::kOk);
   for (const FrameCase& c : kFrameCases) {
     for (int k = 0; k < 3; ++k) ASSERT_EQ(rig.tick_with(rig.good_frame()).status, Status::kOk) << c.name;
@@ -136,6 +139,53 @@ TEST(BadInput, EveryFrameCaseHasItsStatusASafeCommandAndRecovery) {
   EXPECT_EQ(rig.loop.tick().status, Status::kNoFrame);
   EXPECT_EQ(rig.actuator.last().norm(), 0.0f);
   EXPECT_EQ(rig.tick_with(rig.good_frame()).status, Status::kOk);
+}
+
+// With prediction (the default): a bad frame is not used, for its cause, and
+// the period servos on the prediction, finite and within the bounds; a run of
+// bad frames longer than the bridge (0.2 s, 10 periods) stops the robot with
+// that cause, and a good frame restarts it. A hidden point is predicted.
+TEST(BadInput, WithPredictionABadFrameIsBridgedForItsCauseThenStops) {
+  for (const FrameCase& c : kFrameCases) {
+    Rig rig;
+    // The frames show a robot at rest: its odometry says so, or the prediction would leave them.
+    const auto tick_with = [&rig](const FeatureFrame<float>& f) {
+      rig.actuator.report_applied(Vec6<float>::Zero());
+      return rig.tick_with(f);
+    };
+    ASSERT_EQ(rig.controller.configure(bounded_params(), model(), CameraIntrinsics<float>::paper()), Status::kOk);
+    for (int k = 0; k < 4; ++k) ASSERT_EQ(tick_with(rig.good_frame()).status, Status::kOk) << c.name;
+    const std::uint32_t last_good = rig.sequence;
+    const int bridge = 10;
+    for (int k = 1; k <= bridge + 1; ++k) {
+      FeatureFrame<float> bad = rig.good_frame();
+      c.spoil(bad, rig.clock.t, last_good);
+      const LoopTick<float> tick = tick_with(bad);
+      EXPECT_TRUE(finite_within_bounds(tick.command)) << c.name;
+      const bool hidden = c.want == Status::kFeatureLost && bad.visible_mask != 0u;
+      if (hidden) {  // one point hidden: measured three, predicted one, every period
+        EXPECT_EQ(tick.status, Status::kOk) << c.name;
+        EXPECT_EQ(tick.frame_status, Status::kOk) << c.name;
+        EXPECT_EQ(tick.prediction.predicted_mask, ~bad.visible_mask & 0xFu) << c.name;
+        EXPECT_GT(tick.command.norm(), 0.0f) << c.name;
+        continue;
+      }
+      EXPECT_EQ(tick.frame_status, c.want) << c.name << " period " << k;
+      EXPECT_EQ(tick.prediction.periods_bridged, std::min(k, 255)) << c.name;
+      if (k <= bridge) {
+        EXPECT_EQ(tick.status, Status::kOk) << c.name << " period " << k;
+        EXPECT_GT(tick.command.norm(), 0.0f) << c.name << " period " << k;
+      } else {
+        EXPECT_EQ(tick.status, c.want) << c.name;
+        EXPECT_EQ(rig.actuator.last().norm(), 0.0f) << c.name;
+      }
+    }
+    const LoopTick<float> back = tick_with(rig.good_frame());
+    EXPECT_EQ(back.status, Status::kOk) << c.name;
+    EXPECT_EQ(back.frame_status, Status::kOk) << c.name;
+    EXPECT_EQ(back.prediction.predicted_mask, 0u) << c.name;
+    EXPECT_GT(back.command.norm(), 0.0f) << c.name;
+  }
 }
 
 TEST(BadInput, EveryParameterCaseHasItsStatusAndAZeroCommand) {

@@ -49,7 +49,7 @@ TEST(FaultInjector, LatencyDelaysByExactlyNFrames) {
 TEST(FaultInjector, DropsAtTheGivenRateAndOccludesOnlyInTheWindow) {
   Faults f;
   f.drop_rate = 0.25;
-  f.occluded_point = 2;
+  f.occluded_mask = 0x4u;
   f.occlusion_start_s = 1.0;
   f.occlusion_duration_s = 0.5;
   FaultInjector inj(f, 7);
@@ -89,31 +89,74 @@ TEST(FaultInjector, BurstAddsBoundedNoiseOnlyInTheWindow) {
   EXPECT_GT(largest, 1.0);
 }
 
-TEST(FaultEpisodes, CommandsStayFiniteAndBoundedAndClassicalRecovers) {
-  Faults drops, late, burst, occluded, too_late;
+// Task #113 under each fault: no command non-finite or beyond its bound;
+// C-IBVS (the stop policy) still converges once the fault is over; MPPI
+// servos through it on its prediction: late frames moved to now, lost ones
+// bridged without a zero command, hidden points predicted.
+TEST(FaultEpisodes, CommandsStayBoundedClassicalRecoversAndMppiPredicts) {
+  Faults drops, late, burst, occluded, two_hidden;
   drops.drop_rate = 0.3;
-  late.latency_frames = 3;
+  late.latency_frames = 7;  // 140 ms
   burst.burst_start_s = 1.0, burst.burst_duration_s = 2.0, burst.burst_px = 30.0;
-  occluded.occluded_point = 1, occluded.occlusion_start_s = 2.0, occluded.occlusion_duration_s = 3.0;
-  too_late.latency_frames = 8;  // 160 ms: every frame is older than the 100 ms bound
-  const Faults* all[] = {&drops, &late, &burst, &occluded, &too_late};
+  occluded.occluded_mask = 0x2u, occluded.occlusion_start_s = 2.0, occluded.occlusion_duration_s = 3.0;
+  two_hidden.occluded_mask = 0x5u, two_hidden.occlusion_start_s = 2.0, two_hidden.occlusion_duration_s = 1.0;
+  const Faults* all[] = {&drops, &late, &burst, &occluded, &two_hidden};
   for (const Faults* f : all) {
     for (Scheme s : {Scheme::kClassicalIbvs, Scheme::kMppiIbvs}) {
       TaskSpec t = task113(s);
       t.faults = *f;
       const EpisodeResult r = test::run_task(t);
+      const FeaturePathCounts& c = r.feature_path;
       EXPECT_TRUE(r.commands_finite);
       EXPECT_LE(r.max_abs_v, s == Scheme::kMppiIbvs ? 0.5 + 1e-7 : 0.2 + 1e-7);  // MPPI's g(v); C-IBVS saturation
       EXPECT_LE(r.max_abs_w, s == Scheme::kMppiIbvs ? 0.3 + 1e-7 : 0.7 + 1e-7);
-      if (f != &burst) {
-        EXPECT_GT(r.faulted_steps, 0);
+      EXPECT_TRUE(r.success) << scheme_name(s) << " " << r.failure;
+      if (s == Scheme::kClassicalIbvs) {
+        if (f == &drops) {
+          EXPECT_GT(c.faulted_by_status.at("no_frame"), 0);
+        }
+        if (f == &occluded || f == &two_hidden) {
+          EXPECT_EQ(c.faulted_by_status.at("feature_lost"), 50 * 3 / (f == &occluded ? 1 : 3));
+        }
+        EXPECT_EQ(c.bridged_periods + c.predicted_points + c.late_frames, 0);
+        continue;
       }
-      if (s == Scheme::kClassicalIbvs && f != &too_late) {
-        EXPECT_TRUE(r.success) << r.failure;
+      if (f == &drops) {
+        EXPECT_GT(c.bridged_periods, 100);
+        EXPECT_EQ(c.zero_commands_bridged, 0);
       }
-      if (f == &too_late) {
-        EXPECT_EQ(r.max_abs_v, 0.0);  // never a command from a stale frame
+      if (f == &late) {
+        EXPECT_GT(c.late_frames, 100);
       }
+      if (f == &burst) {
+        EXPECT_GT(c.gated_points, 0);
+      }
+      if (f == &occluded) {
+        EXPECT_EQ(c.predicted_points, 150);
+      }
+      if (f == &two_hidden) {
+        EXPECT_EQ(c.predicted_points, 50);
+      }
+      // Only before the start, while no frame has come: 7 periods of latency, or the first frames dropped.
+      EXPECT_LE(r.faulted_steps, f == &late ? 7 : 2) << r.faulted_steps;
     }
+  }
+}
+
+// Every frame older than the guard's bound (220 ms > 200 ms): the robot never
+// moves, and the summary says why, for each period.
+TEST(FaultEpisodes, EveryFrameTooOldStopsTheRobotWithThatCause) {
+  Faults too_late;
+  too_late.latency_frames = 11;
+  for (Scheme s : {Scheme::kClassicalIbvs, Scheme::kMppiIbvs}) {
+    TaskSpec t = task113(s);
+    t.faults = too_late;
+    t.duration_s = 2.0;
+    const EpisodeResult r = test::run_task(t);
+    EXPECT_EQ(r.max_abs_v, 0.0);
+    EXPECT_EQ(r.max_abs_w, 0.0);
+    EXPECT_EQ(r.faulted_steps, r.steps);
+    EXPECT_EQ(r.feature_path.faulted_by_status.at("frame_too_old"), r.steps - 11);  // the first 11 had no frame
+    EXPECT_EQ(r.feature_path.faulted_by_status.at("no_frame"), 11);
   }
 }

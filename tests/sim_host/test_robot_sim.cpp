@@ -2,6 +2,9 @@
 // twist saturation scales, and the joint-limit stop behaves as afma6.md says.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "mppi_vs/model/scene.hpp"
 #include "mppi_vs/sim/robot_sim.hpp"
 
@@ -65,4 +68,33 @@ TEST(RobotSim, JointLimitLandsThenStopsAllJointsThenResumes) {
   Vec6<double> approach = -retreat;
   EXPECT_FALSE(r.step(approach, 0.02).joint_limit_stop);
   EXPECT_GT(r.joints()(2), q2_min);
+}
+
+// --actuator-lag: the executed twist's step response is the first-order
+// closed form u (1 - exp(-t / tau)); --accel-max: a ramp of A dt per period.
+TEST(RobotSim, TheLaggedRobotFollowsTheFirstOrderClosedForm) {
+  const Pose<double> oMc = pose_from_paper(0.1, -0.2, -1.0, 10.0, -15.0, 40.0);
+  Vec6<double> u;
+  u << 0.05, -0.04, 0.03, 0.1, -0.2, 0.15;
+  RobotSimParams p;
+  p.lag_s = 0.1;
+  RobotSim lagged(p);
+  ASSERT_TRUE(lagged.set_camera_pose(oMc));
+  for (int n = 1; n <= 25; ++n) {
+    lagged.step(u, 0.02);
+    const Vec6<double> want = u * (1.0 - std::exp(-n * 0.02 / 0.1));
+    EXPECT_LT((lagged.applied_camera_twist() - want).norm(), 1e-9) << n;
+  }
+  p.lag_s = 0.0;
+  p.accel_v = 0.5;  // 0.01 m/s per 20 ms period
+  p.accel_w = 2.0;  // 0.04 rad/s per period
+  RobotSim bounded(p);
+  ASSERT_TRUE(bounded.set_camera_pose(oMc));
+  for (int n = 1; n <= 6; ++n) {
+    bounded.step(u, 0.02);
+    const Vec6<double> v = bounded.applied_camera_twist();
+    EXPECT_NEAR(v(0), std::min(0.05, 0.01 * n), 1e-9) << n;
+    EXPECT_NEAR(v(1), -std::min(0.04, 0.01 * n), 1e-9) << n;
+    EXPECT_NEAR(v(4), -std::min(0.2, 0.04 * n), 1e-9) << n;
+  }
 }

@@ -63,7 +63,7 @@ struct VispIbvs final : HostController {
                 static_cast<double>(Z));
   }
   Status reset(const FeatureFrame<float>&) override { return Status::kOk; }
-  Status step(const FeatureFrame<float>& f, Vec6<float>& v_c, const Deadline&) override {
+  Status step(const FeatureFrame<float>& f, std::uint64_t, Vec6<float>& v_c, const Deadline&) override {
     for (std::size_t i = 0; i < kNumPoints; ++i) build(p[i], f.uv[i], f.cP[i](2));
     return to_twist(task.computeControlLaw(), v_c);
   }
@@ -85,7 +85,7 @@ struct VispPbvs final : HostController {
     task.addFeature(tu);
   }
   Status reset(const FeatureFrame<float>&) override { return Status::kOk; }
-  Status step(const FeatureFrame<float>& f, Vec6<float>& v_c, const Deadline&) override {
+  Status step(const FeatureFrame<float>& f, std::uint64_t, Vec6<float>& v_c, const Deadline&) override {
     const vpHomogeneousMatrix cdMc = cdMo * to_visp(f.cMo).inverse();
     t.buildFrom(cdMc);
     tu.buildFrom(cdMc);

@@ -10,6 +10,7 @@
 #include "mppi_vs/firmware/deadline.hpp"
 #include "mppi_vs/firmware/feature_frame.hpp"
 #include "mppi_vs/firmware/frame_guard.hpp"
+#include "mppi_vs/firmware/frame_predictor.hpp"
 
 namespace mppi_vs {
 
@@ -18,7 +19,21 @@ struct LoopTick {
   Status status = Status::kNotInitialized;
   Vec6<T> command = Vec6<T>::Zero();  ///< twist sent to the actuator
   std::uint64_t compute_ns = 0;       ///< time spent in the controller [ns]
+  /// Why this period's frame was not used (kNoFrame, kFrameTooOld, ...; the
+  /// guard's verdict, or the controller's); kOk: it was. A controller that
+  /// bridges frames may servo without one (status kOk), on its prediction.
+  Status frame_status = Status::kNoFrame;
+  /// A controller that bridges frames: what its state was made of.
+  PredictionReport prediction;
 };
+
+/// True for a controller that declares kBridgesFrames = true: it takes
+/// step(frame, now_ns, v, deadline) for a frame that passed the guard (late,
+/// hidden points) and bridge(why, v, deadline) for a period without one.
+template <class C, class = void>
+struct ControllerBridgesFrames : std::false_type {};
+template <class C>
+struct ControllerBridgesFrames<C, std::enable_if_t<C::kBridgesFrames>> : std::true_type {};
 
 struct LoopConfig {
   /// Compute budget of a control step from the start of tick(); 0: none [ns].
@@ -54,7 +69,10 @@ class ControlLoop {
   /// One period. The actuator receives zero velocity on any failure, and on
   /// kDeadlineOverrun the controller's fallback (an MPPI controller: the plan
   /// it made last period for this one) for at most max_fallback_periods in a
-  /// row. The controller recovers by itself when good frames return; after
+  /// row. A controller that bridges frames (ControllerBridgesFrames) gets the
+  /// periods without a usable frame too, and servos on its prediction within
+  /// its bounds; any other controller gets only frames that passed the guard.
+  /// The controller recovers by itself when good frames return; after
   /// kInvalidDepth from a step (its depth estimate became unusable) the loop
   /// restarts it with reset() on the next good frame. A period without a
   /// good joint reading (kNoJointReading, or the controller's status for it)
@@ -66,18 +84,14 @@ class ControlLoop {
     if (started_) controller_.observe_applied_twist(actuator_.applied());
     const Status joints = read_joints();
     FeatureFrame<T> frame;
-    if (!sensor_.read(frame)) {
-      out.status = Status::kNoFrame;
-    } else if (joints != Status::kOk) {
+    const Status frame_status = sensor_.read(frame) ? guard_.check(frame, t0) : Status::kNoFrame;
+    out.frame_status = frame_status;
+    if (joints != Status::kOk) {
       out.status = joints;
-    } else if ((out.status = guard_.check(frame, t0)) == Status::kOk) {
-      const ClockDeadline<Clock> at{&clock_, t0 + config_.budget_ns};
-      const Deadline deadline = config_.budget_ns > 0 ? at.deadline() : Deadline::none();
-      out.status = started_ ? controller_.step(frame, out.command, deadline) : controller_.reset(frame);
-      if (!started_ && out.status == Status::kOk) {
-        started_ = true;
-        out.status = controller_.step(frame, out.command, deadline);
-      }
+    } else if (frame_status != Status::kOk && (!started_ || !ControllerBridgesFrames<Controller>::value)) {
+      out.status = frame_status;
+    } else {
+      out.status = run(frame_status, frame, t0, out);
       // The frame passed the guard, so the controller's own depth estimate failed: restart it.
       if (started_ && out.status == Status::kInvalidDepth) started_ = false;
       out.compute_ns = clock_.now_ns() - t0;
@@ -107,6 +121,28 @@ class ControlLoop {
         encoder_(encoder),
         config_(config),
         guard_(config.guard) {}
+
+  // The controller on this period: reset first if it has not started
+  // (frame_status is then kOk), then a step on the frame that passed the
+  // guard, or a bridge for a period without one.
+  Status run(Status frame_status, const FeatureFrame<T>& frame, std::uint64_t t0, LoopTick<T>& out) {
+    const ClockDeadline<Clock> at{&clock_, t0 + config_.budget_ns};
+    const Deadline deadline = config_.budget_ns > 0 ? at.deadline() : Deadline::none();
+    if (!started_) {
+      const Status s = controller_.reset(frame);
+      if (s != Status::kOk) return s;
+      started_ = true;
+    }
+    if constexpr (ControllerBridgesFrames<Controller>::value) {
+      const Status s = frame_status == Status::kOk ? controller_.step(frame, t0, out.command, deadline)
+                                                   : controller_.bridge(frame_status, out.command, deadline);
+      out.prediction = controller_.prediction();
+      if (out.prediction.frame != Status::kOk) out.frame_status = out.prediction.frame;
+      return s;
+    } else {
+      return controller_.step(frame, out.command, deadline);
+    }
+  }
 
   Status read_joints() {
     if constexpr (std::is_same_v<Encoder, NoJointEncoder>) {

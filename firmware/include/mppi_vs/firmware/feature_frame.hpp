@@ -39,6 +39,20 @@ inline Status validate_points_and_pose(const std::array<Vec2<T>, kNumPoints>& uv
 }
 }  // namespace detail
 
+/// The tracked points (visible_mask) and the pose: every value finite
+/// (kNonFiniteInput), every depth positive (kInvalidDepth); hidden points are
+/// not looked at.
+template <class T>
+inline Status validate_tracked(const FeatureFrame<T>& f) {
+  for (int i = 0; i < kNumPoints; ++i) {
+    if ((f.visible_mask & (1u << i)) == 0u) continue;
+    if (!all_finite(f.uv[i]) || !all_finite(f.cP[i])) return Status::kNonFiniteInput;
+    if (!(f.cP[i](2) > T(0))) return Status::kInvalidDepth;
+  }
+  if (!all_finite(f.cMo.R) || !all_finite(f.cMo.t)) return Status::kNonFiniteInput;
+  return Status::kOk;
+}
+
 /// Checks that a frame can be used: all points tracked, every value finite,
 /// depths positive.
 template <class T>

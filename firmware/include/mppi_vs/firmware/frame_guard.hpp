@@ -1,7 +1,8 @@
-// Checks at the firmware boundary on what the feature sensor delivers, beyond
-// validate_frame(): points far outside the image, a frame that did not
-// advance, a frame too old or from the future. Each failure has its own
-// status; the control loop then commands zero velocity.
+// Checks at the firmware boundary on what the feature sensor delivers: the
+// tracked points' values (finite, depths positive), points far outside the
+// image, a frame that did not advance, a frame too old or from the future.
+// Each failure has its own status. A frame with hidden points passes: the
+// controller decides (the classical laws refuse it, MPPI predicts them).
 #pragma once
 
 #include <cstdint>
@@ -15,8 +16,11 @@ struct FrameGuardConfig {
   /// A point farther than this outside the image is a tracker error
   /// (kPointOutOfImage); nearer, it is a real point leaving the view [px].
   float far_outside_px = 640.0f;
-  /// Frames older than this at the start of the period are refused; 0: no check [ns].
-  std::uint64_t max_age_ns = 100'000'000;
+  /// Frames older than this at the start of the period are refused; 0: no
+  /// check. MPPI moves a frame to now through the twists since its capture,
+  /// so this is the bound of its latency compensation [ns], range 0..300 ms
+  /// (the predictor's history at 50 Hz, frame_predictor.hpp).
+  std::uint64_t max_age_ns = 200'000'000;
   /// Tolerated clock skew for a capture time after "now" [ns].
   std::uint64_t max_future_ns = 1'000'000;
 };
@@ -29,10 +33,11 @@ class FrameGuard {
   /// kOk if the frame can be used at time now_ns [ns, the frame's clock].
   template <class T>
   Status check(const FeatureFrame<T>& f, std::uint64_t now_ns) {
-    const Status s = validate_frame(f);
+    const Status s = validate_tracked(f);
     if (s != Status::kOk) return s;
     const T far = static_cast<T>(config_.far_outside_px);
     for (int i = 0; i < kNumPoints; ++i) {
+      if ((f.visible_mask & (1u << i)) == 0u) continue;
       const T u = f.uv[i](0), v = f.uv[i](1);
       if (u < -far || v < -far || u > static_cast<T>(config_.width_px) + far ||
           v > static_cast<T>(config_.height_px) + far)

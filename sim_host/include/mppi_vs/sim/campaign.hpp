@@ -86,6 +86,7 @@ struct EpisodeRecord {
   bool commands_finite = true;                      ///< every command finite (under faults)
   double max_abs_v = 0.0, max_abs_w = 0.0;          ///< largest commanded |v_i| [m/s], |w_i| [rad/s]
   int faulted_steps = 0;                            ///< periods whose status was not ok
+  std::optional<FeaturePathCounts> feature_path;    ///< absent in lines written before it
   double wall_s = 0.0;                              ///< host time of the episode [s]
   std::string extra;                                ///< the --extra flags it ran with ("" for none)
   std::optional<EpisodeResult::BoardTiming> board;  ///< --board: the board's compute times

@@ -4,15 +4,29 @@
 #include <memory>
 #include <string>
 
+#include "mppi_vs/firmware/frame_predictor.hpp"
 #include "mppi_vs/model/afma6.hpp"
 #include "mppi_vs/sim/task.hpp"
 
 namespace mppi_vs::sim {
 
+/// Every controller takes the loop's bridging calls (control_loop.hpp): the
+/// MPPI controllers predict; the classical laws, the baselines, keep the stop
+/// policy (a late frame is servoed as it is, a frame with a hidden point and
+/// a period without a frame command zero).
 struct HostController {
+  static constexpr bool kBridgesFrames = true;
   virtual ~HostController() = default;
   virtual Status reset(const FeatureFrame<float>& f) = 0;
-  virtual Status step(const FeatureFrame<float>& f, Vec6<float>& v, const Deadline& deadline) = 0;
+  /// A frame that passed the guard, at the loop's time now_ns [ns].
+  virtual Status step(const FeatureFrame<float>& f, std::uint64_t now_ns, Vec6<float>& v, const Deadline& deadline) = 0;
+  /// A period without a usable frame, for why: zero and why, unless the
+  /// controller predicts.
+  virtual Status bridge(Status why, Vec6<float>& v, const Deadline& /*deadline*/) {
+    v.setZero();
+    return why;
+  }
+  virtual PredictionReport prediction() const { return {}; }
   virtual void observe_applied_twist(const Vec6<float>& v) = 0;
   /// The robot's joints this period [m, rad]; used by MPPI-IBVS's joint-limit
   /// term (kNonFiniteInput for a non-finite q there), kOk for the others.

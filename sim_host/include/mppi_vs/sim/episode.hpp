@@ -3,6 +3,7 @@
 #pragma once
 
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -31,6 +32,20 @@ struct TrajectorySample {
 /// on the board was not what the losses imply (kNoFrame without an intact
 /// features frame, else kNoJointReading without an intact answer, else
 /// neither): 0 when the board rejected every bad frame and lost no good one.
+/// How the controller used the feature path (frame_predictor.hpp), and how
+/// smooth its commands were.
+struct FeaturePathCounts {
+  std::map<std::string, int> faulted_by_status;  ///< faulted_steps by status name ("frame_too_old", ...)
+  int late_frames = 0;                           ///< periods servoed on a frame captured earlier, moved to now
+  int bridged_periods = 0;                       ///< periods without a usable frame, servoed on the prediction
+  int predicted_points = 0;                      ///< periods with one or two points predicted (hidden or gated)
+  int gated_points = 0;                          ///< measured points the gate refused, over all periods
+  int zero_commands_bridged = 0;                 ///< bridged periods that still commanded exactly zero
+  /// The largest change of a command component between consecutive periods
+  /// [m/s, rad/s]: stop-and-go shows here.
+  double max_dv = 0.0, max_dw = 0.0;
+};
+
 struct LinkFaultCounts {
   int features_lost = 0, answers_lost = 0;                     ///< to the board
   int requests_lost = 0, commands_lost = 0, reports_lost = 0;  ///< from it
@@ -63,6 +78,7 @@ struct EpisodeResult {
   bool commands_finite = true;
   double max_abs_v = 0.0, max_abs_w = 0.0;
   int faulted_steps = 0;  ///< steps whose status was not kOk
+  FeaturePathCounts feature_path;
   /// With TaskSpec::board_image: the board's compute time per period, on
   /// its own clock (the Cortex-M7 timing model at 600 MHz, without the
   /// divide and square-root stalls), over the periods that ran a step.

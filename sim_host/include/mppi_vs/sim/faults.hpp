@@ -17,12 +17,12 @@ struct Faults {
   int latency_frames = 0;                              ///< frames arrive this many periods after capture
   double burst_start_s = 0.0, burst_duration_s = 0.0;  ///< noise burst window [s]
   double burst_px = 0.0;                               ///< uniform +-burst_px on every pixel in the window
-  int occluded_point = -1;                             ///< 0..3, or -1: none
+  unsigned occluded_mask = 0;                          ///< bit i: point i is hidden in the window (0: none)
   double occlusion_start_s = 0.0, occlusion_duration_s = 0.0;  ///< [s]
 
   bool any() const {
     return drop_rate > 0.0 || latency_frames > 0 || (burst_px > 0.0 && burst_duration_s > 0.0) ||
-           (occluded_point >= 0 && occlusion_duration_s > 0.0);
+           (occluded_mask != 0u && occlusion_duration_s > 0.0);
   }
 };
 
@@ -37,8 +37,7 @@ class FaultInjector {
     if (in(t_s, faults_.burst_start_s, faults_.burst_duration_s))
       for (auto& uv : f.uv)
         for (int j = 0; j < 2; ++j) uv(j) += static_cast<float>(faults_.burst_px * (2.0 * rng_.uniform_double() - 1.0));
-    if (faults_.occluded_point >= 0 && in(t_s, faults_.occlusion_start_s, faults_.occlusion_duration_s))
-      f.visible_mask &= ~(1u << static_cast<unsigned>(faults_.occluded_point));
+    if (in(t_s, faults_.occlusion_start_s, faults_.occlusion_duration_s)) f.visible_mask &= ~faults_.occluded_mask;
     queue_.push_back(f);
     if (static_cast<int>(queue_.size()) <= faults_.latency_frames) return std::nullopt;
     const FeatureFrame<float> out = queue_.front();

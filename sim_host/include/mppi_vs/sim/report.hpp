@@ -1,6 +1,7 @@
 // Episode outputs: the JSON summary and the trajectory CSV.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -8,6 +9,11 @@
 #include "mppi_vs/sim/episode.hpp"
 
 namespace mppi_vs::sim {
+
+/// The feature-path counts as a JSON object, and back (false: not one);
+/// the summary and the campaign's lines share them.
+nlohmann::json feature_path_json(const FeaturePathCounts& c);
+bool parse_feature_path(const nlohmann::json& j, FeaturePathCounts& c);
 
 /// One-line JSON object with the task and its outcome.
 std::string summary_json(const TaskSpec& spec, const EpisodeResult& r);

@@ -4,6 +4,8 @@
 // space, and the joint-limit stop. Double precision: this is the world.
 #pragma once
 
+#include <limits>
+
 #include "mppi_vs/model/afma6.hpp"
 
 namespace mppi_vs::sim {
@@ -13,6 +15,13 @@ struct RobotSimParams {
   double w_max = 0.7;     ///< twist saturation, rotation [rad/s]
   double qdot_max = 0.7;  ///< joint-rate saturation [m/s or rad/s]
   afma6::JointLimits<double> limits = afma6::JointLimits<double>::legacy();
+  /// The joint controllers' response (--actuator-lag, --accel-max): the
+  /// executed camera twist follows the saturated command with a first-order
+  /// lag of time constant lag_s [s] (0: at once), its change per period
+  /// bounded by accel_v [m/s^2] and accel_w [rad/s^2] (infinity: no bound).
+  double lag_s = 0.0;
+  double accel_v = std::numeric_limits<double>::infinity();
+  double accel_w = std::numeric_limits<double>::infinity();
 };
 
 /// What happened during one step.
@@ -47,6 +56,10 @@ class RobotSim {
   afma6::Joints<double> joint_rates_for(const Vec6<double>& v_c) const;
 
  private:
+  // The twist the joint controllers track this period: the saturated command
+  // through the lag and the acceleration bound.
+  Vec6<double> tracked_twist(const Vec6<double>& v_c, double dt);
+  Vec6<double> v_tracked_ = Vec6<double>::Zero();
   RobotSimParams params_;
   afma6::Joints<double> q_ = afma6::Joints<double>::Zero();
   afma6::Joints<double> qdot_ = afma6::Joints<double>::Zero();

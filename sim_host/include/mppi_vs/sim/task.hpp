@@ -9,6 +9,7 @@
 #include <string>
 
 #include "mppi_vs/firmware/classical.hpp"
+#include "mppi_vs/firmware/frame_predictor.hpp"
 #include "mppi_vs/firmware/mppi/params.hpp"
 #include "mppi_vs/firmware/mppi/pbvs_model.hpp"
 #include "mppi_vs/sim/camera_sim.hpp"
@@ -103,6 +104,12 @@ struct TaskSpec {
   bool stop_on_point_out = true;
   RobotSimParams robot;
   Faults faults;  ///< of the feature path (none by default)
+  /// MPPI: how long it servos on its prediction of late, lost and hidden
+  /// points (--no-prediction: enabled = false, the stop policy).
+  FramePredictionParams prediction;
+  /// --max-frame-age: the frame guard's age bound [s], which is MPPI's
+  /// latency compensation's (0: none); nullopt: FrameGuardConfig's default.
+  std::optional<double> max_frame_age_s;
   /// Campaign early stop (see EarlyStop in run_episode): end the episode at a
   /// joint-limit stop, or once the pose has met the R_LM test for hold_s.
   bool early_stop = false;
