@@ -21,7 +21,7 @@ mppi_vs_add_test(test_model
 target_link_libraries(test_model PRIVATE mppi_vs_model)
 
 mppi_vs_add_test(test_firmware firmware/test_classical.cpp firmware/test_no_alloc.cpp firmware/alloc_counter.cpp
-  firmware/test_bad_input.cpp firmware/test_frame_predictor.cpp
+  firmware/test_bad_input.cpp firmware/test_frame_predictor.cpp firmware/test_response_model.cpp
   firmware/test_mppi.cpp firmware/test_mppi_proposals.cpp firmware/test_pbvs_lanes.cpp
   firmware/test_model_terms.cpp)
 target_link_libraries(test_firmware PRIVATE mppi_vs_platform)

@@ -256,6 +256,18 @@ void add_fault_flags(FlagParser& p, CliOptions& o) {
     if (ok) o.spec.robot.lag_s = x;
     return set_if(ok, "--actuator-lag expects a time constant in [0, 1] s (0: none)");
   });
+  p.add_valued("--model-lag", 1, [&o](const V& v) {
+    double x = 0.0;
+    const bool ok = number(v, x) && x >= 0.0 && x <= 1.0;
+    if (ok) o.spec.mppi.model_lag_s = x;
+    return set_if(ok, "--model-lag expects a time constant in [0, 1] s (0: none)");
+  });
+  p.add_valued("--model-accel", 2, [&o](const V& v) {
+    double b[2];
+    const bool ok = numbers(v, 2, b) && b[0] > 0.0 && b[1] > 0.0;
+    if (ok) o.spec.mppi.model_accel_v = b[0], o.spec.mppi.model_accel_w = b[1];
+    return set_if(ok, "--model-accel expects A [m/s^2] W [rad/s^2], both > 0");
+  });
   p.add_valued("--accel-max", 2, [&o](const V& v) {
     double b[2];
     const bool ok = numbers(v, 2, b) && b[0] > 0.0 && b[1] > 0.0;

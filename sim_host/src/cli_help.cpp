@@ -73,6 +73,9 @@ The robot's response (ideal by default):
   --actuator-lag TAU  the executed twist follows the command with a
                       first-order lag of time constant TAU [s]
   --accel-max A W     and changes by at most A [m/s^2], W [rad/s^2]
+  --model-lag TAU     MPPI: the rollouts model that lag (the executed twist
+                      joins the predicted state, from the robot's odometry)
+  --model-accel A W   MPPI: and that acceleration bound
 
 MPPI (defaults: --profile default):
   --profile default|paper

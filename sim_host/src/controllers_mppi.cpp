@@ -22,6 +22,9 @@ mppi::MppiParams mppi_params(const TaskSpec& spec) {
   p.lambda_max = static_cast<float>(m.lambda_max);
   p.ancillary_fraction = static_cast<float>(m.ancillary_fraction);
   p.brake_fraction = static_cast<float>(m.brake_fraction);
+  p.lag_s = static_cast<float>(m.model_lag_s);
+  p.accel_v = static_cast<float>(m.model_accel_v);
+  p.accel_w = static_cast<float>(m.model_accel_w);
   p.seed = m.seed;
   return p;
 }

@@ -160,3 +160,18 @@ TEST(FaultEpisodes, EveryFrameTooOldStopsTheRobotWithThatCause) {
     EXPECT_EQ(r.feature_path.faulted_by_status.at("no_frame"), 11);
   }
 }
+
+// A robot whose joint controllers lag 100 ms: MPPI with the same lag in its
+// rollouts servos task #113, and its commands stay bounded.
+TEST(FaultEpisodes, MppiWithTheLagInItsModelServosALaggedRobot) {
+  for (const double model_lag : {0.0, 0.1}) {
+    TaskSpec t = task113(Scheme::kMppiIbvs);
+    t.robot.lag_s = 0.1;
+    t.mppi.model_lag_s = model_lag;
+    const EpisodeResult r = test::run_task(t);
+    EXPECT_TRUE(r.success) << model_lag << " " << r.failure;
+    EXPECT_TRUE(r.commands_finite);
+    EXPECT_LE(r.max_abs_v, 0.5 + 1e-7);
+    EXPECT_LE(r.max_abs_w, 0.3 + 1e-7);
+  }
+}

@@ -62,6 +62,11 @@ struct MppiSpec {
   /// law's sequence and around zero; the classical law's gain [1/s].
   double ancillary_fraction = 0.25, brake_fraction = 0.0;
   double ancillary_gain = 0.5;
+  /// The robot's response in the rollouts (MppiParams::lag_s, accel_v,
+  /// accel_w): --model-lag TAU, --model-accel A W; off by default.
+  double model_lag_s = 0.0;
+  double model_accel_v = std::numeric_limits<double>::infinity();
+  double model_accel_w = std::numeric_limits<double>::infinity();
   std::uint64_t seed = 1;
   int threads = 1;
 };

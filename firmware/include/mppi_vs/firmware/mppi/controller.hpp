@@ -115,6 +115,7 @@ class MppiController {
   /// prediction, then propagates the depths.
   void observe_applied_twist(const Vec6<float>& v_applied) {
     if (!initialized_) return;
+    core_.set_executed_twist(v_applied);
     predictor_.advance(v_applied, depth_.Z);
     depth_.propagate(v_applied, last_uv_, cam_hat_, core_.params().dt);
   }

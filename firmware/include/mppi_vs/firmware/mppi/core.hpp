@@ -30,6 +30,7 @@
 #include "mppi_vs/firmware/mppi/model_traits.hpp"
 #include "mppi_vs/firmware/mppi/params.hpp"
 #include "mppi_vs/firmware/mppi/proposals.hpp"
+#include "mppi_vs/firmware/mppi/response_model.hpp"
 #include "mppi_vs/firmware/mppi/sampler.hpp"
 #include "mppi_vs/firmware/mppi/temperature.hpp"
 #include "mppi_vs/firmware/mppi/weights.hpp"
@@ -67,13 +68,21 @@ class MppiCore {
       sigma_[j] = dmath::sqrt(params.sigma2(j));
       r_[j] = 0.5f * params.lambda / control_cost_variance(params, j);  // R = lambda/2 inv(Sigma_u)
     }
+    response_ = ResponseModel::of(params);
     reset();
     return Status::kOk;
+  }
+
+  /// The twist the robot executes now [m/s, rad/s] (its odometry): where the
+  /// rollouts of a model of the robot's response (MppiParams::lag_s) start.
+  void set_executed_twist(const Vec6<float>& v) {
+    for (int j = 0; j < 6; ++j) executed_[j] = dmath::is_finite(v(j)) ? v(j) : 0.0f;
   }
 
   /// Zero control sequence, step counter back to 0.
   void reset() {
     std::memset(u_, 0, sizeof u_);  // all-zero bits: 0.0f
+    std::memset(executed_, 0, sizeof executed_);
     smoother_.reset();
     step_ = 0;
   }
@@ -176,6 +185,11 @@ class MppiCore {
       for (int l = 0; l < kLanes; ++l) x[i][l] = x0[i];
     for (int l = 0; l < kLanes; ++l) total[l] = 0.0f;
     alignas(64) float v[6][kLanes];
+    alignas(64) float executed[6][kLanes];  // with a response model: the twist each sample's robot executes
+    const bool response = params_.models_response();
+    if (response)
+      for (int j = 0; j < 6; ++j)
+        for (int l = 0; l < kLanes; ++l) executed[j][l] = executed_[j];
     alignas(64) float cc[2][kLanes];  // the control costs of steps t - 1 and t, at (t - 1) & 1 and t & 1
     // split's sums in locals, copied back at the end: through split, GCC
     // multiplied lane by lane and repacked (a store could alias its inputs).
@@ -190,18 +204,20 @@ class MppiCore {
     for (int t = 0; t <= T; ++t) {
       const bool has_cost = t > 0, has_step = t < T;
       if (has_step) draw_controls<kSplit>(g, b, t, v, cc[t & 1], split);
+      if (has_step && response) response_.template step<kLanes>(v, executed);
+      const float(&moved_by)[6][kLanes] = response ? executed : v;
       alignas(64) float q[kLanes] = {};  // written when has_cost; zeroed for GCC's flow analysis
       if constexpr (ModelFusesCostAndStep<Model>::value) {
         if (has_cost && has_step) {
-          model_.template cost_then_step<kLanes>(x, q, v, params_.dt);
+          model_.template cost_then_step<kLanes>(x, q, moved_by, params_.dt);
         } else if (has_step) {
-          model_.template step<kLanes>(x, v, params_.dt);
+          model_.template step<kLanes>(x, moved_by, params_.dt);
         } else {
           model_.template cost<kLanes>(x, q);
         }
       } else {
         if (has_cost) model_.template cost<kLanes>(x, q);
-        if (has_step) model_.template step<kLanes>(x, v, params_.dt);
+        if (has_step) model_.template step<kLanes>(x, moved_by, params_.dt);
       }
       if (!has_cost) continue;
       const float dt = params_.dt;
@@ -346,6 +362,8 @@ class MppiCore {
   bool configured_ = false;
   std::uint64_t step_ = 0;
   float sigma_[6] = {}, r_[6] = {};  // std of du [m/s, rad/s], diag(R) of the control cost
+  ResponseModel response_;
+  float executed_[6] = {};  // the robot's executed twist at the start [m/s, rad/s]
   float u_[T][6] = {};
   SavitzkyGolay9 smoother_;
   bool skipped_[W] = {};

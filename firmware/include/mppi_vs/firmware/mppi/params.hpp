@@ -66,6 +66,21 @@ struct MppiParams {
   /// is drawn around the previous plan. Both 0: the paper's sampler.
   float ancillary_fraction = 0.25f;
   float brake_fraction = 0.0f;
+  /// The robot's response in the rollouts, beyond the paper: the executed
+  /// twist follows each sample's command with a first-order lag of time
+  /// constant lag_s [s], range [0, 1] (0: at once, the paper's model), its
+  /// change per step bounded by accel_v [m/s^2] and accel_w [rad/s^2]
+  /// (> 0; infinity: no bound). The rollouts start from the executed twist
+  /// the robot reported (observe_applied_twist).
+  float lag_s = 0.0f;
+  float accel_v = std::numeric_limits<float>::infinity();
+  float accel_w = std::numeric_limits<float>::infinity();
+
+  /// True when the rollouts model the robot's response (lag or acceleration bound).
+  bool models_response() const {
+    return lag_s > 0.0f || accel_v < std::numeric_limits<float>::infinity() ||
+           accel_w < std::numeric_limits<float>::infinity();
+  }
 
   /// Symmetric bounds |v_i| <= v_max, |w_i| <= w_max.
   void set_bounds(float v_max, float w_max) {
@@ -132,6 +147,8 @@ inline Status validate(const MppiParams& p) {
     return Status::kInvalidParameter;
   // The per-step weights of cost-to-go have no single temperature or mixture correction.
   if ((adaptive || groups > 0.0f) && p.weighting == Weighting::kCostToGo) return Status::kInvalidParameter;
+  if (!(p.lag_s >= 0.0f && p.lag_s <= 1.0f) || !(p.accel_v > 0.0f) || !(p.accel_w > 0.0f))
+    return Status::kInvalidParameter;  // NaN fails too
   return Status::kOk;
 }
 
