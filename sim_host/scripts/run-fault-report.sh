@@ -1,31 +1,63 @@
 #!/usr/bin/env bash
-# Success rates under each feature-path fault on the campaign's 120
-# poses for C-IBVS (Test 6's law: lambda_s 0.5, twist bounds 0.2 m/s,
-# 0.7 rad/s), MPPI-IBVS (Test 10: K = 100) and MPPI-PBVS with eq. 17 (Test 26
-# at K = 100). K = 100 makes 1200 MPPI episodes affordable on a small machine
-# (MPPI_K=2000 for the paper's K: hours); both MPPI schemes get Test 11's
-# clamp g(v), 0.5 m/s and 0.3 rad/s, so that the bound check means something.
-# One JSON-line file per (fault, scheme) under results/faults/, then
-# results/fault-report.md. Resumable.
-#   bash sim_host/scripts/run-fault-report.sh [JOBS]
+# The product under a real camera's and robot's faults (results/fault-report.md,
+# docs/reliability.md): each fault on each controller, with MPPI's prediction
+# on and off (--no-prediction, the ablation), one JSON-line file per
+# (fault, controller, variant) under $OUT, then the report. Resumable.
+# Variants: on (the default), off (--no-prediction: MPPI stops as the
+# classical laws do), model (--model-lag: the rollouts model the robot's lag). Controllers
+# (rows of sim_host/data/campaign/tests-default.csv, --profile default):
+#   mppi-board  MPPI-IBVS at the board's size (row 29)    mppi  MPPI-IBVS, 2000 x 175 (row 1)
+#   mppi-pbvs   MPPI-PBVS eq. 18 (row 28)                 c-ibvs  C-IBVS (row 6, the stop policy)
+# Usage: bash sim_host/scripts/run-fault-report.sh [CONTROLLERS] [FAULTS]
+#   POSES=all|1-40 POSES_FILE=... POSES_TEXT="..." OUT=results/faults REPORT=results/fault-report.md
+#   JOBS=2 (defaults: the 120 campaign poses). The rows of issue 37's report at 2000 x 175 take hours.
 set -euo pipefail
-campaign=${MPPI_VS_CAMPAIGN:-build/host-release/sim_host/mppi_vs_campaign}
-jobs=${1:-$(nproc)}
-mppi="--samples ${MPPI_K:-100} --horizon 175 --vmax 0.5 --wmax 0.3"
-mkdir -p results/faults
-declare -A faults=(
+cd "$(dirname "$0")/../.."
+campaign=build/host-release/sim_host/mppi_vs_campaign
+tests=sim_host/data/campaign/tests-default.csv
+out=${OUT:-results/faults}
+poses_file=${POSES_FILE:-sim_host/data/campaign/poses.csv}
+poses=${POSES:-all}
+jobs=${JOBS:-$(nproc)}
+controllers=${1:-mppi-board,c-ibvs,mppi-pbvs,mppi}
+faults=${2:-none,latency3,latency7,drop10,drop30,hide1s,hide3s,hide2pts1s,burst5px,lag50,lag100,combined}
+declare -A flags=(
   [none]=""
-  [drop10]="--drop-rate 0.1"
   [latency3]="--latency 3"
+  [latency7]="--latency 7"
+  [drop10]="--drop-rate 0.1"
+  [drop30]="--drop-rate 0.3"
+  [hide1s]="--occlude 1 5 1"
+  [hide3s]="--occlude 1 5 3"
+  [hide2pts1s]="--occlude 12 5 1"
   [burst5px]="--noise-burst 5 2 5"
-  [occlude1s]="--occlude 1 5 1"
+  [lag50]="--actuator-lag 0.05"
+  [lag100]="--actuator-lag 0.1"
+  [combined]="--latency 3 --drop-rate 0.1 --noise --actuator-lag 0.1"
 )
-for f in none drop10 latency3 burst5px occlude1s; do
-  extra=()
-  [ -n "${faults[$f]}" ] && extra=(--extra "${faults[$f]}")
-  "$campaign" --tests 6 "${extra[@]}" --jobs "$jobs" --out "results/faults/$f-c-ibvs.jsonl" --quiet
-  "$campaign" --tests 10 --extra "$mppi ${faults[$f]}" --jobs "$jobs" --out "results/faults/$f-mppi-ibvs.jsonl" --quiet
-  "$campaign" --tests 26 --extra "$mppi ${faults[$f]}" --jobs "$jobs" --out "results/faults/$f-mppi-pbvs.jsonl" --quiet
+declare -A row=([mppi-board]=29 [mppi]=1 [mppi-pbvs]=28 [c-ibvs]=6)
+mkdir -p "$out"
+for f in ${faults//,/ }; do
+  for c in ${controllers//,/ }; do
+    variants=(on)
+    if [ "$c" != c-ibvs ]; then
+      case $f in
+        none) ;;
+        lag50 | lag100) variants=(on model) ;;
+        combined) variants=(on off model) ;;
+        *) variants=(on off) ;;
+      esac
+    fi
+    lag=$(sed -n 's/.*--actuator-lag \([0-9.]*\).*/\1/p' <<< "${flags[$f]}")
+    for v in "${variants[@]}"; do
+      extra="--profile default ${flags[$f]}"
+      [ "$v" = off ] && extra="$extra --no-prediction"
+      [ "$v" = model ] && extra="$extra --model-lag $lag"
+      "$campaign" --tests-file "$tests" --tests "${row[$c]}" --poses-file "$poses_file" --poses "$poses" \
+        --extra "$extra" --jobs "$jobs" --out "$out/$f-$c-$v.jsonl" --quiet
+    done
+  done
   echo "$(date -u +%FT%TZ) fault $f done"
 done
-python3 sim_host/scripts/fault_report.py results/faults > results/fault-report.md
+python3 sim_host/scripts/fault_report.py "$out" "${POSES_TEXT:-the 120 campaign poses}" \
+  > "${REPORT:-results/fault-report.md}"
