@@ -7,7 +7,8 @@
 // MPPI_VS_IMAGE_PAPER selects the paper's configuration (2000 x 175),
 // MPPI_VS_IMAGE_JOINT_TERM the embedded one with the joint-limit term,
 // MPPI_VS_IMAGE_DEFAULT the board's configuration (64 x 56 with the
-// default profile and the joint-limit term), MPPI_VS_IMAGE_K100 the same at
+// default profile and the joint-limit term; it then also replays the
+// scenario through the control loop under faults, fault_replay.hpp), MPPI_VS_IMAGE_K100 the same at
 // the paper's K = 100, T = 175, MPPI_VS_IMAGE_SWEEP the scheme sweep (every other MPPI model, one
 // after the other, scheme_sweep.hpp: exit 0 if every hash is the host's, else 1); otherwise the embedded one.
 #include <cinttypes>
@@ -17,6 +18,7 @@
 
 #include "mppi_vs/platform/board/systick_clock.hpp"
 #include "mppi_vs/scenario/configs.hpp"
+#include "mppi_vs/scenario/fault_replay.hpp"
 #include "mppi_vs/scenario/scheme_sweep.hpp"
 #include "mppi_vs/scenario/task113.inc"
 
@@ -147,9 +149,18 @@ int main() {
   std::printf("instructions_per_step mean=%.0f max=%.0f (ticks per instruction %.5f)\n",
               static_cast<double>(r.total_ticks) / r.steps * instr_per_tick,
               static_cast<double>(r.max_step_ticks) * instr_per_tick, tpi);
+  bool faults_match = true;
+#if defined(MPPI_VS_IMAGE_DEFAULT)
+  // The same configuration through the control loop under a real camera's faults (fault_replay.hpp).
+  if (scenario::configure_ibvs_default(g_controller, kTask113Target) != Status::kOk) return 2;
+  const scenario::ReplayResult f = scenario::replay_with_faults(g_controller, kTask113, kSteps, &q);
+  faults_match = f.status == Status::kOk && f.hash == kTask113HashDefaultFaults;
+  std::printf("hash default_faults=%016" PRIx64 " expected=%016" PRIx64 " %s\n", f.hash, kTask113HashDefaultFaults,
+              faults_match ? "MATCH" : "MISMATCH");
+#endif
   std::printf("sizeof_controller=%u stack_high_water=%" PRIu32 "\n", static_cast<unsigned>(sizeof(Controller)),
               stack_high_water(static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(&__stack))));
   if (r.status != Status::kOk) return 2;
-  return r.hash == kExpectedHash ? 0 : 1;
+  return r.hash == kExpectedHash && faults_match ? 0 : 1;
 }
 #endif

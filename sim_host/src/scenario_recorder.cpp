@@ -4,6 +4,7 @@
 #include <memory>
 #include <type_traits>
 
+#include "mppi_vs/scenario/fault_replay.hpp"
 #include "mppi_vs/scenario/scheme_sweep.hpp"
 #include "mppi_vs/sim/camera_sim.hpp"
 #include "mppi_vs/sim/robot_sim.hpp"
@@ -55,6 +56,15 @@ std::uint64_t host_hash(const RecordedScenario& rec, int n, bool joint_term = fa
   return scenario::replay(
              *c, rec.steps.data(), n, [] { return std::uint64_t{0}; }, joint_term ? &q : nullptr)
       .hash;
+}
+
+// The host hash of the board's configuration under the fault pattern (fault_replay.hpp).
+std::uint64_t host_fault_hash(const RecordedScenario& rec, int n) {
+  auto c = std::make_unique<scenario::BoardController>();
+  if (scenario::configure_ibvs_default(*c, rec.target) != Status::kOk) return 0;
+  const afma6::Joints<double> q = scenario::joint_term_reading();
+  const scenario::ReplayResult r = scenario::replay_with_faults(*c, rec.steps.data(), n, &q);
+  return r.status == Status::kOk ? r.hash : std::uint64_t{0};
 }
 
 // The host hash of one model of the scheme sweep (scheme_sweep.hpp).
@@ -143,6 +153,9 @@ std::string task113_scenario_source() {
   std::snprintf(buf, sizeof buf, "inline constexpr unsigned long long kTask113HashDefault = 0x%016llxull;\n",
                 static_cast<unsigned long long>(
                     host_hash<scenario::BoardController>(rec, kScenarioSteps, true, mppi::MppiParams{})));
+  s += buf;
+  std::snprintf(buf, sizeof buf, "inline constexpr unsigned long long kTask113HashDefaultFaults = 0x%016llxull;\n",
+                static_cast<unsigned long long>(host_fault_hash(rec, kScenarioSteps)));
   s += buf;
   std::snprintf(buf, sizeof buf, "inline constexpr unsigned long long kTask113HashK100 = 0x%016llxull;\n",
                 static_cast<unsigned long long>(

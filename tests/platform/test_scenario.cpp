@@ -12,6 +12,7 @@
 #include <type_traits>
 
 #include "mppi_vs/scenario/configs.hpp"
+#include "mppi_vs/scenario/fault_replay.hpp"
 #include "mppi_vs/scenario/scheme_sweep.hpp"
 #include "mppi_vs/scenario/task113.inc"
 
@@ -72,6 +73,26 @@ TEST(Scenario, DefaultConfigurationMatchesHostHash) {
   EXPECT_EQ(r.status, Status::kOk);
   EXPECT_EQ(r.hash, kTask113HashDefault);
   EXPECT_NE(r.hash, kTask113HashJointTerm);
+}
+
+// The board's configuration through the control loop under a real camera's
+// faults (fault_replay.hpp): latency, lost frames, a hidden point, a jump.
+// Every path of the frame predictor runs, the replay never stops the robot,
+// and the commands' bits are the host's on every target.
+TEST(Scenario, DefaultConfigurationUnderFaultsMatchesHostHash) {
+  auto c = std::make_unique<scenario::BoardController>();
+  ASSERT_EQ(scenario::configure_ibvs_default(*c, kTask113Target), Status::kOk);
+  const afma6::Joints<double> q = scenario::joint_term_reading();
+  scenario::PredictionPaths paths;
+  const scenario::ReplayResult r = scenario::replay_with_faults(*c, kTask113, kTask113Steps, &q, &paths);
+  std::printf("hash default_faults=%016" PRIx64 "\n", r.hash);
+  EXPECT_EQ(r.status, Status::kOk);
+  EXPECT_EQ(r.hash, kTask113HashDefaultFaults);
+  EXPECT_NE(r.hash, kTask113HashDefault);
+  EXPECT_GT(paths.late, 20);
+  EXPECT_GT(paths.bridged, 5);
+  EXPECT_GT(paths.hidden, 10);
+  EXPECT_GE(paths.gated, 1);
 }
 
 // The same at the paper's K = 100, T = 175 (a partial last block of lanes):

@@ -265,6 +265,7 @@ inline constexpr unsigned long long kTask113HashEmbedded = 0x77d8d2d20a025c2cull
 inline constexpr unsigned long long kTask113HashPaper = 0xadb10a6bd7ba10cfull;
 inline constexpr unsigned long long kTask113HashJointTerm = 0xab3b303e49ce153full;
 inline constexpr unsigned long long kTask113HashDefault = 0x802057671295f1c9ull;
+inline constexpr unsigned long long kTask113HashDefaultFaults = 0x16dc6b5c908749f6ull;
 inline constexpr unsigned long long kTask113HashK100 = 0xe3bd68249a5098aeull;
 // The scheme sweep (scheme_sweep.hpp), in SweepScheme order; 0 for a replay that failed.
 inline constexpr unsigned long long kTask113HashSweep[7] = {
