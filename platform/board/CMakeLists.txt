@@ -84,13 +84,17 @@ if(MPPI_VS_CROSS_HASH_CHECK)
   add_test(NAME board.in_the_loop_identical_to_the_host
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_board_in_the_loop.sh identical ${sim}
                    $<TARGET_FILE:mppi_vs_image_board> ${poses} 113 1 2 3)
+  add_test(NAME board.in_the_loop_under_camera_faults_identical_to_the_host
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_board_in_the_loop.sh camerafaults ${sim}
+                   $<TARGET_FILE:mppi_vs_image_board> ${poses} 113)
   add_test(NAME board.in_the_loop_deadline_fallback
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_board_in_the_loop.sh deadline ${sim}
                    $<TARGET_FILE:mppi_vs_image_board_tight> ${poses} 113)
   add_test(NAME board.in_the_loop_line_faults
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_board_in_the_loop.sh linkfaults ${sim}
                    $<TARGET_FILE:mppi_vs_image_board> ${poses} 113)
-  set_tests_properties(board.in_the_loop_identical_to_the_host board.in_the_loop_deadline_fallback
+  set_tests_properties(board.in_the_loop_identical_to_the_host board.in_the_loop_under_camera_faults_identical_to_the_host
+                       board.in_the_loop_deadline_fallback
                        board.in_the_loop_line_faults PROPERTIES
                        PASS_REGULAR_EXPRESSION "BOARD_IN_THE_LOOP_OK" FAIL_REGULAR_EXPRESSION "MISMATCH;FAULT")
 endif()

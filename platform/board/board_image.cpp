@@ -131,7 +131,7 @@ int main() {
     });
     clock.start_period(k * kPeriodNs);
     const LoopTick<float> tick = loop.tick();
-    g_actuator.report(tick.status, tick.compute_ns);
+    g_actuator.report(tick.status, tick.frame_status, tick.prediction, tick.compute_ns);
     mppi_vs_period_end();
   }
 }

@@ -6,6 +6,10 @@
 #     it must succeed) on the board image under QEMU and on the host: every
 #     period's command bits and status and the summary must be identical
 #     (--compare-host prints IDENTICAL, else the first differing period).
+#   run_board_in_the_loop.sh camerafaults SIM IMAGE POSES_FILE ID
+#     12 s under a real camera's faults (frames 60 ms late, 10 % lost, point
+#     1 hidden 1 s, a 5 px burst): identical to the host as above, every path
+#     of the frame predictor taken, no zero command inside a bridge.
 #   run_board_in_the_loop.sh deadline SIM TIGHT_IMAGE POSES_FILE ID
 #     the image built with a budget below its step's time, for 2 s: every
 #     step overruns, the loop serves the fallback (the plan of the last
@@ -48,6 +52,21 @@ case $mode in
         echo "task #113 on the board: success, convergence $(field convergence_time_s "$(cat "$tmp.summary")") s"
       fi
     done ;;
+  camerafaults)
+    # A real camera's faults: frames 60 ms late, 10 % lost, point 1 hidden for
+    # 1 s, a 5 px burst. The board predicts as the host does, bit for bit.
+    id=$1
+    # shellcheck disable=SC2046
+    "$sim" "${task[@]}" --init $(pose_of "$id") --duration 12 --latency 3 --drop-rate 0.1 --occlude 1 2 1 \
+      --noise-burst 4 1 5 --board "$image" --compare-host 2>"$tmp" >"$tmp.summary" || { cat "$tmp"; exit 1; }
+    echo "pose $id under camera faults: $(cat "$tmp")"
+    grep -q "^IDENTICAL: 600 periods" "$tmp" || exit 1
+    s=$(cat "$tmp.summary")
+    for f in late_frames bridged_periods predicted_points gated_points; do
+      [ "$(field $f "$s")" -gt 0 ] || { echo "no period took the prediction's path $f"; exit 1; }
+    done
+    [ "$(field zero_commands_bridged "$s")" -eq 0 ] || { echo "a bridged period commanded zero"; exit 1; }
+    echo "late $(field late_frames "$s"), bridged $(field bridged_periods "$s"), hidden-point $(field predicted_points "$s") periods" ;;
   deadline)
     id=$1
     # shellcheck disable=SC2046
@@ -73,6 +92,6 @@ case $mode in
     [ "$(field status_mismatches "$board")" -eq 0 ] || { echo "a period's status is not what the losses imply"; exit 1; }
     [ "$(field commands_finite "$board")" = true ] || { echo "a command was not finite"; exit 1; }
     echo "frames lost: $to to the board, $from from it; every status as the losses imply" ;;
-  *) echo "usage: $0 identical|deadline|linkfaults SIM IMAGE POSES_FILE ID..."; exit 2 ;;
+  *) echo "usage: $0 identical|camerafaults|deadline|linkfaults SIM IMAGE POSES_FILE ID..."; exit 2 ;;
 esac
 echo BOARD_IN_THE_LOOP_OK

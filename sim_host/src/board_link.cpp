@@ -358,8 +358,11 @@ bool BoardLink::take_frames(std::string* error) {
         if (error) *error = failure("the board reported on a command it did not send");
         return false;
       }
-      tick_.status = static_cast<Status>(f[5]);
-      tick_.compute_ns = platform::link::detail::get_le<std::uint32_t>(f + 6);
+      const jl::Report r = jl::ReportDecoder::report_of(f + jl::kHeaderBytes);
+      tick_.status = static_cast<Status>(r.status);
+      tick_.frame_status = static_cast<Status>(r.frame_status);
+      tick_.prediction = r.prediction;
+      tick_.compute_ns = r.compute_ns;
       have_report_ = true;
     }
     deliver_to_joint_controller(f, len);
@@ -444,17 +447,17 @@ std::optional<BoardTick> BoardLink::period(const FeatureFrame<float>* frame, con
     if (!bytes.empty() && !write_all(joint_fd_, bytes.data(), bytes.size(), error)) return std::nullopt;
   }
   if (!pump([&] { return have_report_; }, "command and report", error)) return std::nullopt;
-  // What the board must have made of the period: no frame, or no joints, when the line lost them.
-  const bool mismatch = !frame_reaches_board ? tick_.status != Status::kNoFrame
-                        : !answer_reaches_board
-                            ? tick_.status != Status::kNoJointReading
-                            : tick_.status == Status::kNoFrame || tick_.status == Status::kNoJointReading;
+  // What the board must have made of the period: no frame, or no joints, when the line lost them
+  // (a period without a frame may still command: MPPI bridges it on its prediction).
+  const bool mismatch = (tick_.frame_status == Status::kNoFrame) == frame_reaches_board ||
+                        (tick_.status == Status::kNoJointReading) == answer_reaches_board;
   c.status_mismatches += mismatch;
   // On a sound line that is the host's doing: a step of its world slower than the board's wait.
   if (mismatch && !(fault_rate_ > 0.0)) {
     if (error)
       *error = failure("period " + std::to_string(period_) + ": the board gave " + to_string(tick_.status) +
-                       " though its frame and answer were sent (the host slower than the board's bounded wait?)");
+                       " (frame " + to_string(tick_.frame_status) +
+                       ") though its frame and answer were sent (the host slower than the board's bounded wait?)");
     return std::nullopt;
   }
   ++period_;

@@ -174,6 +174,8 @@ class BoardSide final : public ControllerSide {
     if (!t) return std::nullopt;
     LoopTick<float> tick;
     tick.status = t->status;
+    tick.frame_status = t->frame_status;
+    tick.prediction = t->prediction;
     tick.command = t->command;
     tick.compute_ns = t->compute_ns;
     return tick;

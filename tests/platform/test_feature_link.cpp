@@ -239,14 +239,14 @@ TEST(OdometryLinkActuator, AppliedIsTheReportedTwistElseTheLastCommand) {
   encoder.poll();
   EXPECT_EQ(actuator.applied(), cmd);  // no odometry
   // The report follows the command with its number, status and time.
-  actuator.report(Status::kDeadlineOverrun, 0x1'0000'0005ull);
+  actuator.report(Status::kDeadlineOverrun, Status::kOk, PredictionReport{}, 0x1'0000'0005ull);
   jl::ReportDecoder d;
   jl::ReportDecoder::Event e = jl::ReportDecoder::Event::kNone;
   for (const std::uint8_t b : uart.tx)
     if (d.feed(b) == jl::ReportDecoder::Event::kFrame) e = jl::ReportDecoder::Event::kFrame;
   ASSERT_EQ(e, jl::ReportDecoder::Event::kFrame);
   EXPECT_EQ(d.sequence(), 0);
-  EXPECT_EQ(d.status(), static_cast<std::uint8_t>(Status::kDeadlineOverrun));
-  EXPECT_EQ(d.compute_ns(), 0xFFFFFFFFu);  // saturated
+  EXPECT_EQ(d.report().status, static_cast<std::uint8_t>(Status::kDeadlineOverrun));
+  EXPECT_EQ(d.report().compute_ns, 0xFFFFFFFFu);  // saturated
   EXPECT_EQ(actuator.stats().reports, 1u);
 }

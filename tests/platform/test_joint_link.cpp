@@ -90,19 +90,35 @@ TEST(JointLink, FramesHaveTheDocumentedLayout) {
     EXPECT_EQ(f[53 + 4 * i + 3], 0x7F);
   }
   EXPECT_EQ(f[77] | (f[78] << 8), jl::crc16(f.data() + 2, 75));
-  // The report: status byte, then the compute time, little-endian.
+  // The report: the status byte, the frame's, the prediction's four (frame
+  // age, predicted and gated masks, periods bridged), then the compute time,
+  // little-endian.
   std::uint8_t rep[jl::kReportBytes];
-  jl::encode_report(0xBEEF, 17, 0x01020304u, rep);
-  const std::uint8_t rep_head[] = {0xA5, 0x5A, 0x03, 0xEF, 0xBE, 17, 0x04, 0x03, 0x02, 0x01};
-  EXPECT_EQ(std::memcmp(rep, rep_head, 10), 0);
-  EXPECT_EQ(rep[10] | (rep[11] << 8), jl::crc16(rep + 2, 8));
+  jl::Report sent;
+  sent.status = 17;
+  sent.frame_status = 9;
+  sent.prediction.frame_age = 3;
+  sent.prediction.predicted_mask = 0x2;
+  sent.prediction.gated_mask = 0x8;
+  sent.prediction.periods_bridged = 5;
+  sent.compute_ns = 0x01020304u;
+  jl::encode_report(0xBEEF, sent, rep);
+  const std::uint8_t rep_head[] = {0xA5, 0x5A, 0x03, 0xEF, 0xBE, 17, 9, 3, 0x2, 0x8, 5, 0x04, 0x03, 0x02, 0x01};
+  EXPECT_EQ(std::memcmp(rep, rep_head, 15), 0);
+  EXPECT_EQ(rep[15] | (rep[16] << 8), jl::crc16(rep + 2, 13));
   jl::ReportDecoder d;
   jl::ReportDecoder::Event e = jl::ReportDecoder::Event::kNone;
   for (const std::uint8_t b : rep) e = d.feed(b);
   ASSERT_EQ(e, jl::ReportDecoder::Event::kFrame);
   EXPECT_EQ(d.sequence(), 0xBEEF);
-  EXPECT_EQ(d.status(), 17);
-  EXPECT_EQ(d.compute_ns(), 0x01020304u);
+  const jl::Report got = d.report();
+  EXPECT_EQ(got.status, 17);
+  EXPECT_EQ(got.frame_status, 9);
+  EXPECT_EQ(got.prediction.frame_age, 3);
+  EXPECT_EQ(got.prediction.predicted_mask, 0x2);
+  EXPECT_EQ(got.prediction.gated_mask, 0x8);
+  EXPECT_EQ(got.prediction.periods_bridged, 5);
+  EXPECT_EQ(got.compute_ns, 0x01020304u);
 }
 
 // The executed twist arrives with its exact bits; the encoder port offers

@@ -121,7 +121,11 @@ int main(int argc, char** argv) {
     }
     const mppi_vs::Status status = answered ? mppi_vs::Status::kOk : mppi_vs::Status::kNoJointReading;
     std::uint8_t report[jl::kReportBytes];
-    jl::encode_report(k, static_cast<std::uint8_t>(status), 1000u, report);
+    jl::Report r;
+    r.status = static_cast<std::uint8_t>(status);
+    r.frame_status = static_cast<std::uint8_t>(mppi_vs::Status::kOk);
+    r.compute_ns = 1000u;
+    jl::encode_report(k, r, report);
     if (mode == "no_command") {
       send_frame(joint, report);
       ::pause();

@@ -17,7 +17,8 @@
 //   request  A5 5A 01 seq(u16)                                      crc(u16)   7 bytes
 //   answer   A5 5A 81 seq(u16) q0..q5 (binary64) e0..e5 (binary32) crc(u16)  79 bytes
 //   command  A5 5A 02 seq(u16) v0..v5 (binary32)                    crc(u16)  31 bytes
-//   report   A5 5A 03 seq(u16) status(u8) compute_ns(u32)           crc(u16)  12 bytes
+//   report   A5 5A 03 seq(u16) status(u8) frame(u8) prediction(4 x u8)
+//            compute_ns(u32) crc(u16)                                17 bytes
 // q0..q2 in metres, q3..q5 in radians (the Afma6 joints, afma6.hpp); v the
 // camera twist (vx, vy, vz [m/s], wx, wy, wz [rad/s]) in the camera frame,
 // the firmware's float command; e the twist the robot executed over the
@@ -39,6 +40,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "mppi_vs/firmware/frame_predictor.hpp"
 #include "mppi_vs/model/types.hpp"
 #include "mppi_vs/platform/link_frame.hpp"
 
@@ -55,7 +57,7 @@ inline constexpr std::uint8_t kTypeRequest = 0x01, kTypeAnswer = 0x81, kTypeComm
 inline constexpr int kRequestBytes = 7;
 inline constexpr int kAnswerBytes = 79;
 inline constexpr int kCommandBytes = 31;
-inline constexpr int kReportBytes = 12;
+inline constexpr int kReportBytes = 17;
 
 /// The executed twist of a joint controller without odometry.
 inline Vec6<float> no_odometry() { return Vec6<float>::Constant(std::numeric_limits<float>::quiet_NaN()); }
@@ -80,12 +82,24 @@ inline void encode_command(std::uint16_t seq, const Vec6<float>& v, std::uint8_t
   link::detail::seal(out, kCommandBytes, kTypeCommand, seq);
 }
 
-/// The board's report on command seq: the loop's status and the step's
-/// compute time [ns] (saturated at 2^32 - 1).
-inline void encode_report(std::uint16_t seq, std::uint8_t status, std::uint32_t compute_ns,
-                          std::uint8_t (&out)[kReportBytes]) {
-  out[5] = status;
-  link::detail::put_le(out + 6, compute_ns);
+/// What the board's loop made of one period (LoopTick): its status, the
+/// frame's (why none was used), what its prediction was made of, and the
+/// step's compute time [ns] (saturated at 2^32 - 1).
+struct Report {
+  std::uint8_t status = 0, frame_status = 0;
+  PredictionReport prediction;  ///< its frame field is frame_status
+  std::uint32_t compute_ns = 0;
+};
+
+/// The board's report on command seq.
+inline void encode_report(std::uint16_t seq, const Report& r, std::uint8_t (&out)[kReportBytes]) {
+  out[5] = r.status;
+  out[6] = r.frame_status;
+  out[7] = r.prediction.frame_age;
+  out[8] = r.prediction.predicted_mask;
+  out[9] = r.prediction.gated_mask;
+  out[10] = r.prediction.periods_bridged;
+  link::detail::put_le(out + 11, r.compute_ns);
   link::detail::seal(out, kReportBytes, kTypeReport, seq);
 }
 
@@ -119,12 +133,24 @@ class CommandDecoder : public FrameDecoder<kTypeCommand, kCommandBytes> {
 /// The joint controller's side: requests (sequence() only).
 using RequestDecoder = FrameDecoder<kTypeRequest, kRequestBytes>;
 
-/// The joint controller's side: reports, with the status code and compute
+/// The joint controller's side: reports, with the status codes and compute
 /// time [ns] of the last one.
 class ReportDecoder : public FrameDecoder<kTypeReport, kReportBytes> {
  public:
-  std::uint8_t status() const { return payload()[0]; }
-  std::uint32_t compute_ns() const { return link::detail::get_le<std::uint32_t>(payload() + 1); }
+  Report report() const { return report_of(payload()); }
+  /// The report in a frame's payload.
+  static Report report_of(const std::uint8_t* payload) {
+    Report r;
+    r.status = payload[0];
+    r.frame_status = payload[1];
+    r.prediction.frame = static_cast<Status>(payload[1]);
+    r.prediction.frame_age = payload[2];
+    r.prediction.predicted_mask = payload[3];
+    r.prediction.gated_mask = payload[4];
+    r.prediction.periods_bridged = payload[5];
+    r.compute_ns = link::detail::get_le<std::uint32_t>(payload + 6);
+    return r;
+  }
 };
 
 }  // namespace mppi_vs::platform::joint_link

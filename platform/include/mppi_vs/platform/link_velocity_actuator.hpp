@@ -56,13 +56,18 @@ class LinkVelocityActuator {
     else
       ++stats_.dropped;
   }
-  /// After send(): the control loop's status for that command and the
+  /// After send(): the control loop's status for that command, its frame's
+  /// (LoopTick::frame_status), what its prediction was made of and the
   /// step's compute time [ns] (saturated at 2^32 - 1 ns), in a report frame
   /// with the command's number.
-  void report(Status status, std::uint64_t compute_ns) {
+  void report(Status status, Status frame_status, const PredictionReport& prediction, std::uint64_t compute_ns) {
     std::uint8_t f[joint_link::kReportBytes];
-    const auto ns = static_cast<std::uint32_t>(compute_ns > 0xFFFFFFFFu ? 0xFFFFFFFFu : compute_ns);
-    joint_link::encode_report(static_cast<std::uint16_t>(seq_ - 1u), static_cast<std::uint8_t>(status), ns, f);
+    joint_link::Report r;
+    r.status = static_cast<std::uint8_t>(status);
+    r.frame_status = static_cast<std::uint8_t>(frame_status);
+    r.prediction = prediction;
+    r.compute_ns = static_cast<std::uint32_t>(compute_ns > 0xFFFFFFFFu ? 0xFFFFFFFFu : compute_ns);
+    joint_link::encode_report(static_cast<std::uint16_t>(seq_ - 1u), r, f);
     if (uart_.write(f, joint_link::kReportBytes))
       ++stats_.reports;
     else
@@ -93,7 +98,9 @@ class OdometryLinkActuator {
   OdometryLinkActuator(Uart& uart, const Encoder& encoder) : link_(uart), encoder_(encoder) {}
   void start() { link_.start(); }
   void send(const Vec6<float>& v) { link_.send(v); }
-  void report(Status status, std::uint64_t compute_ns) { link_.report(status, compute_ns); }
+  void report(Status status, Status frame_status, const PredictionReport& prediction, std::uint64_t compute_ns) {
+    link_.report(status, frame_status, prediction, compute_ns);
+  }
   Vec6<float> applied() const {
     Vec6<float> v;
     return encoder_.executed_twist(v) ? v : link_.applied();

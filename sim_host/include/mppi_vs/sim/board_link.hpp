@@ -28,6 +28,8 @@ namespace mppi_vs::sim {
 /// What the board did in one period.
 struct BoardTick {
   Status status = Status::kOk;
+  Status frame_status = Status::kNoFrame;  ///< why the board used no frame (kOk: it used one)
+  PredictionReport prediction;
   Vec6<float> command = Vec6<float>::Zero();  ///< the twist on the line [m/s, rad/s]
   std::uint64_t compute_ns = 0;               ///< the step's time on the board's clock (timing model) [ns]
 };
