@@ -17,3 +17,6 @@ target_link_libraries(bench_joint_link PRIVATE mppi_vs_platform mppi_vs_warnings
 
 add_executable(bench_normal_table firmware/bench_normal_table.cpp)
 target_link_libraries(bench_normal_table PRIVATE mppi_vs_firmware mppi_vs_warnings benchmark::benchmark_main)
+
+add_executable(bench_frame_predictor firmware/bench_frame_predictor.cpp)
+target_link_libraries(bench_frame_predictor PRIVATE mppi_vs_firmware mppi_vs_warnings benchmark::benchmark_main)
