@@ -10,7 +10,8 @@
 #   mppi-pbvs   MPPI-PBVS eq. 18 (row 28)                 c-ibvs  C-IBVS (row 6, the stop policy)
 # Usage: bash sim_host/scripts/run-fault-report.sh [CONTROLLERS] [FAULTS]
 #   POSES=all|1-40 POSES_FILE=... POSES_TEXT="..." OUT=results/faults REPORT=results/fault-report.md
-#   JOBS=2 (defaults: the 120 campaign poses). The rows of issue 37's report at 2000 x 175 take hours.
+#   JOBS=2 VARIANTS=on,off (defaults: the 120 campaign poses, every variant that applies). The rows
+#   of issue 37's report at 2000 x 175 take hours (about 27 s an episode on a 2-core EPYC).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 campaign=build/host-release/sim_host/mppi_vs_campaign
@@ -48,6 +49,7 @@ for f in ${faults//,/ }; do
         *) variants=(on off) ;;
       esac
     fi
+    [ -n "${VARIANTS:-}" ] && read -r -a variants <<< "${VARIANTS//,/ }"
     lag=$(sed -n 's/.*--actuator-lag \([0-9.]*\).*/\1/p' <<< "${flags[$f]}")
     for v in "${variants[@]}"; do
       extra="--profile default ${flags[$f]}"

@@ -28,10 +28,11 @@ struct TrajectorySample {
 };
 
 /// --board with line faults (BoardLink::set_line_faults): the frames the
-/// simulated line lost or corrupted, per kind, and the periods whose status
-/// on the board was not what the losses imply (kNoFrame without an intact
-/// features frame, else kNoJointReading without an intact answer, else
-/// neither): 0 when the board rejected every bad frame and lost no good one.
+/// simulated line lost or corrupted, per kind, and the periods whose
+/// statuses on the board were not what the losses imply (the frame status
+/// kNoFrame exactly without an intact features frame, the status
+/// kNoJointReading exactly without an intact answer): 0 when the board
+/// rejected every bad frame and lost no good one.
 /// How the controller used the feature path (frame_predictor.hpp), and how
 /// smooth its commands were.
 struct FeaturePathCounts {
