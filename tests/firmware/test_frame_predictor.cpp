@@ -91,7 +91,7 @@ TEST(FramePredictor, ALateFrameIsMovedToNowAsTheClosedFormsSay) {
     for (int k = 0; k < 7; ++k) w.move(p, v, M);
     const int age = p.age_periods(captured.stamp_ns, w.now_ns);
     ASSERT_EQ(age, 7);
-    ASSERT_EQ(p.correct(captured, age, w.depths()), Status::kOk);
+    ASSERT_EQ((p.begin_period(), p).correct(captured, age, w.depths()), Status::kOk);
     const FeatureFrame<float> truth = w.frame();
     EXPECT_LT(max_pixel_error(p.estimate(), truth), 2e-3) << (along_z ? "v_z" : "w_z");
     EXPECT_GT(max_pixel_error(captured, truth), 5.0);  // the motion is seen: 7 periods make pixels
@@ -118,14 +118,14 @@ TEST(FramePredictor, AHiddenPointIsPredictedForSecondsThroughTheTwists) {
       w.move(p, v);
       FeatureFrame<float> f = w.frame();
       f.visible_mask = 0xDu;  // point 2 hidden
-      ASSERT_EQ(p.correct(f, 0, w.depths()), Status::kOk) << k;
+      ASSERT_EQ((p.begin_period(), p).correct(f, 0, w.depths()), Status::kOk) << k;
       EXPECT_EQ(p.report().predicted_mask, 0x2u);
     }
     const FeatureFrame<float> truth = w.frame();
     EXPECT_LT((p.estimate().uv[1] - truth.uv[1]).norm(), 0.05f);
     EXPECT_GT((truth.uv[1] - test::frame_at(test::kStart).uv[1]).norm(), 50.0f);  // it did move
     // Measured again, it is taken: within the gate.
-    ASSERT_EQ(p.correct(w.frame(), 0, w.depths()), Status::kOk);
+    ASSERT_EQ((p.begin_period(), p).correct(w.frame(), 0, w.depths()), Status::kOk);
     EXPECT_EQ(p.report().predicted_mask, 0u);
   }
 }
@@ -138,7 +138,7 @@ TEST(FramePredictor, ACurrentCompleteFrameIsTheEstimateBitForBit) {
   for (int k = 0; k < 20; ++k) {
     w.move(p, twist(0.1, 0.0, -0.05, 0.0, 0.2, 0.1));
     const FeatureFrame<float> f = w.frame();
-    ASSERT_EQ(p.correct(f, 0, w.depths()), Status::kOk);
+    ASSERT_EQ((p.begin_period(), p).correct(f, 0, w.depths()), Status::kOk);
     for (int i = 0; i < kNumPoints; ++i) {
       const auto s = static_cast<std::size_t>(i);
       EXPECT_EQ(std::memcmp(p.estimate().uv[s].data(), f.uv[s].data(), sizeof(float) * 2), 0);
@@ -162,7 +162,7 @@ TEST(FramePredictor, APointFarFromItsPredictionIsGated) {
   const FeatureFrame<float> truth = f;
   f.uv[0](0) += 20.0f;
   f.uv[3](1) -= 3.0f;
-  ASSERT_EQ(p.correct(f, 0, w.depths()), Status::kOk);
+  ASSERT_EQ((p.begin_period(), p).correct(f, 0, w.depths()), Status::kOk);
   EXPECT_EQ(p.report().gated_mask, 0x1u);
   EXPECT_EQ(p.report().predicted_mask, 0x1u);
   EXPECT_LT((p.estimate().uv[0] - truth.uv[0]).norm(), 1e-2f);
@@ -171,9 +171,9 @@ TEST(FramePredictor, APointFarFromItsPredictionIsGated) {
   w.move(p, twist(0.05, 0, 0, 0, 0, 0.2));
   f = w.frame();
   for (int i = 0; i < 3; ++i) f.uv[static_cast<std::size_t>(i)](0) += 30.0f;
-  EXPECT_EQ(p.correct(f, 0, w.depths()), Status::kFeatureLost);
+  EXPECT_EQ((p.begin_period(), p).correct(f, 0, w.depths()), Status::kFeatureLost);
   EXPECT_EQ(p.report().gated_mask, 0x7u);
-  EXPECT_EQ(p.bridge(Status::kFeatureLost), Status::kOk);
+  EXPECT_EQ((p.begin_period(), p).bridge(Status::kFeatureLost), Status::kOk);
 }
 
 // The bounds: 10 periods (0.2 s) bridged, the 11th stops with the cause; a
@@ -185,32 +185,33 @@ TEST(FramePredictor, EachBoundEndsThePredictionWithItsCause) {
   p.reset(w.frame(), w.depths());
   for (int k = 1; k <= 10; ++k) {
     w.move(p, twist(0, 0, 0.05, 0, 0, 0));
-    ASSERT_EQ(p.bridge(Status::kFrameTooOld), Status::kOk) << k;
+    ASSERT_EQ((p.begin_period(), p).bridge(Status::kFrameTooOld), Status::kOk) << k;
     EXPECT_EQ(p.report().periods_bridged, k);
     EXPECT_EQ(p.report().frame, Status::kFrameTooOld);
   }
   w.move(p, twist(0, 0, 0.05, 0, 0, 0));
-  EXPECT_EQ(p.bridge(Status::kFrameTooOld), Status::kFrameTooOld);
-  ASSERT_EQ(p.correct(w.frame(), 0, w.depths()), Status::kOk);  // a frame after the stop is taken as it is
+  EXPECT_EQ((p.begin_period(), p).bridge(Status::kFrameTooOld), Status::kFrameTooOld);
+  ASSERT_EQ((p.begin_period(), p).correct(w.frame(), 0, w.depths()),
+            Status::kOk);  // a frame after the stop is taken as it is
 
   for (int k = 1; k <= 200; ++k) {
     w.move(p, twist(0, 0, 0.01, 0, 0, 0));
     FeatureFrame<float> f = w.frame();
     f.visible_mask = 0x7u;
-    ASSERT_EQ(p.correct(f, 0, w.depths()), Status::kOk) << k;
+    ASSERT_EQ((p.begin_period(), p).correct(f, 0, w.depths()), Status::kOk) << k;
   }
   w.move(p, twist(0, 0, 0.01, 0, 0, 0));
   FeatureFrame<float> f = w.frame();
   f.visible_mask = 0x7u;
-  EXPECT_EQ(p.correct(f, 0, w.depths()), Status::kFeatureLost);  // 201 periods: 4.02 s
+  EXPECT_EQ((p.begin_period(), p).correct(f, 0, w.depths()), Status::kFeatureLost);  // 201 periods: 4.02 s
   f = w.frame();
   f.uv[3](0) += 40.0f;  // far from its expired prediction: taken all the same
-  EXPECT_EQ(p.correct(f, 0, w.depths()), Status::kOk);
+  EXPECT_EQ((p.begin_period(), p).correct(f, 0, w.depths()), Status::kOk);
 
   EXPECT_EQ(p.age_periods(w.now_ns - 15 * 20'000'000ull, w.now_ns), 15);
   EXPECT_EQ(p.age_periods(w.now_ns - 16 * 20'000'000ull, w.now_ns), -1);
   EXPECT_EQ(p.age_periods(w.now_ns - 3 * 20'000'000ull - 9'000'000ull, w.now_ns), 3);  // rounded to the period
-  EXPECT_EQ(p.correct(w.frame(), 16, w.depths()), Status::kFrameTooOld);
+  EXPECT_EQ((p.begin_period(), p).correct(w.frame(), 16, w.depths()), Status::kFrameTooOld);
 }
 
 TEST(FramePredictor, ParametersOutOfRangeAreRefused) {
@@ -235,4 +236,23 @@ TEST(FramePredictor, ParametersOutOfRangeAreRefused) {
   Predictor p;
   EXPECT_EQ(p.configure(good, cam, 0.0f, true), Status::kInvalidParameter);
   EXPECT_EQ(p.configure(good, cam, nan, true), Status::kInvalidParameter);
+}
+
+// A point the gate refuses in 5 frames in a row is taken: a measurement that
+// stays off the prediction says the prediction is what is off.
+TEST(FramePredictor, APointGatedFiveFramesInARowIsTaken) {
+  World w;
+  Predictor p = configured();
+  p.reset(w.frame(), w.depths());
+  for (int k = 1; k <= 6; ++k) {
+    w.move(p, twist(0.0, 0.0, 0.0, 0.0, 0.0, 0.0));
+    FeatureFrame<float> f = w.frame();
+    f.uv[2](1) += 15.0f;  // the tracker sees point 3 15 px off every frame
+    p.begin_period();
+    ASSERT_EQ(p.correct(f, 0, w.depths()), Status::kOk) << k;
+    EXPECT_EQ(p.report().gated_mask, k <= 5 ? 0x4u : 0x0u) << k;
+    if (k == 6) {
+      EXPECT_EQ(p.estimate().uv[2], f.uv[2]);
+    }
+  }
 }

@@ -175,3 +175,17 @@ TEST(FaultEpisodes, MppiWithTheLagInItsModelServosALaggedRobot) {
     EXPECT_LE(r.max_abs_w, 0.3 + 1e-7);
   }
 }
+
+// The gate (6 px) never refuses a point of a fault-free run, nor under
+// Test 14's sensor noise (+-1 px, +-0.5 cm): with every frame complete and
+// current, MPPI servos on the frames themselves.
+TEST(FaultEpisodes, TheGateRefusesNothingWithoutFaults) {
+  for (const bool noisy : {false, true}) {
+    TaskSpec t = task113(Scheme::kMppiIbvs);
+    if (noisy) t.noise = SensorNoise{1.0, 0.005};
+    const EpisodeResult r = test::run_task(t);
+    EXPECT_EQ(r.feature_path.gated_points, 0) << noisy;
+    EXPECT_EQ(r.feature_path.bridged_periods + r.feature_path.predicted_points + r.feature_path.late_frames, 0);
+    EXPECT_TRUE(r.success) << noisy;
+  }
+}

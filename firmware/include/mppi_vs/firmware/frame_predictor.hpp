@@ -37,6 +37,10 @@ struct FramePredictionParams {
   /// period (a tracker's jump, a noise burst) [px], [px/s]; gate_px 0: no gate.
   float gate_px = 6.0f;
   float gate_growth_px_per_s = 20.0f;
+  /// A point gated in this many frames in a row is taken as measured: the
+  /// prediction, not the tracker, is then what is off (a depth or odometry
+  /// error), range 1..50.
+  int max_gated_frames = 5;
 };
 
 /// kOk, or kInvalidParameter for a value outside its range or not finite.
@@ -44,7 +48,7 @@ inline Status validate(const FramePredictionParams& p) {
   const bool ok = p.max_bridge_s >= 0.0f && p.max_bridge_s <= 1.0f && p.max_hidden_s >= 0.0f &&
                   p.max_hidden_s <= 10.0f && p.max_hidden_points >= 0 && p.max_hidden_points <= 2 &&
                   p.gate_px >= 0.0f && p.gate_px <= 1e4f && p.gate_growth_px_per_s >= 0.0f &&
-                  p.gate_growth_px_per_s <= 1e4f;
+                  p.gate_growth_px_per_s <= 1e4f && p.max_gated_frames >= 1 && p.max_gated_frames <= 50;
   return ok ? Status::kOk : Status::kInvalidParameter;  // a NaN fails every comparison
 }
 
@@ -71,7 +75,8 @@ class FramePredictor {
   Status configure(const FramePredictionParams& p, const CameraIntrinsics<float>& cam_hat, float dt,
                    bool lift_with_estimate) {
     configured_ = false;
-    if (validate(p) != Status::kOk || !cam_hat.valid() || !(dt > 0.0f) || !(dt < 1.0f))
+    // dt in [0.1 ms, 1 s]: the period in whole nanoseconds, the bounds in whole periods.
+    if (validate(p) != Status::kOk || !cam_hat.valid() || !(dt >= 1e-4f) || !(dt <= 1.0f))
       return Status::kInvalidParameter;
     params_ = p;
     cam_ = cam_hat;
@@ -91,6 +96,7 @@ class FramePredictor {
     for (int i = 0; i < kNumPoints; ++i) {
       lifted_[i] = lift(first, i, Z);
       hidden_[i] = 0;
+      gated_run_[i] = 0;
     }
     // The robot stood still before the start: a frame captured then is
     // moved through rest periods.
@@ -99,11 +105,14 @@ class FramePredictor {
     report_ = {};
   }
 
-  /// A period passed with the executed twist v [m/s, rad/s]; Z_start: the
-  /// depths to lift with at that period's start (IBVS: the estimate).
+  /// A period passed with the executed twist v [m/s, rad/s] (a non-finite
+  /// component counts as zero, as in the rollouts); Z_start: the depths to
+  /// lift with at that period's start (IBVS: the estimate).
   void advance(const Vec6<float>& v, const std::array<float, kNumPoints>& Z_start) {
     Entry& e = history_[static_cast<std::size_t>(head_)];
-    e.cMc_prev = se3_exp(v, dt_).inverse();
+    Vec6<float> twist;
+    for (int j = 0; j < 6; ++j) twist(j) = dmath::is_finite(v(j)) ? v(j) : 0.0f;
+    e.cMc_prev = se3_exp(twist, dt_).inverse();
     e.Z = Z_start;
     head_ = (head_ + 1) % kHistory;
     move(e.cMc_prev);
@@ -111,8 +120,10 @@ class FramePredictor {
     for (int& h : hidden_) saturating_increment(h);
   }
 
-  /// Periods between a capture at stamp_ns and now_ns [ns], rounded; -1 if
-  /// older than the history, or now is before the capture (the guard's checks).
+  /// Periods between a capture at stamp_ns and now_ns [ns], rounded to the
+  /// nearest (so the loop's clock may run up to half a period from the
+  /// period's start without changing a bit); -1 if older than the history,
+  /// 0 if now is before the capture (the guard bounds how far).
   int age_periods(std::uint64_t stamp_ns, std::uint64_t now_ns) const {
     if (now_ns < stamp_ns) return 0;
     const std::uint64_t n = (now_ns - stamp_ns + dt_ns_ / 2) / dt_ns_;
@@ -124,7 +135,6 @@ class FramePredictor {
   /// kFrameTooOld (older than the history), kFeatureLost (too few points
   /// measured): the frame is not used, and the caller bridges the period.
   Status correct(const FeatureFrame<float>& f, int age, const std::array<float, kNumPoints>& Z_now) {
-    report_ = {};
     if (age < 0 || age >= kHistory) return Status::kFrameTooOld;
     std::uint32_t accepted = 0;
     std::array<Vec2<float>, kNumPoints> uv{};
@@ -146,8 +156,10 @@ class FramePredictor {
       }
       if (!passes_gate(i, uv[i])) {
         report_.gated_mask |= static_cast<std::uint8_t>(1u << i);
+        if (gated_run_[i] < params_.max_gated_frames) ++gated_run_[i];
         continue;
       }
+      gated_run_[i] = 0;
       accepted |= 1u << i;
     }
     const int n_accepted = popcount4(accepted);
@@ -175,15 +187,17 @@ class FramePredictor {
   /// kOk while the prediction bridges the gap, why once it has lasted longer
   /// than max_bridge_s, kFeatureLost once a point was hidden too long.
   Status bridge(Status why) {
-    const std::uint8_t gated = report_.gated_mask;  // a frame the gate emptied
-    report_ = {};
     report_.frame = why;
-    report_.gated_mask = gated;
+    report_.frame_age = 0;
     report_.predicted_mask = static_cast<std::uint8_t>(FeatureFrame<float>::kAllVisible);
     report_.periods_bridged = static_cast<std::uint8_t>(since_frame_ < 255 ? since_frame_ : 255);
     if (since_frame_ > max_bridge_) return why;
     return usable(why);
   }
+
+  /// Starts a period's report: called before correct() or bridge() (the
+  /// gated points of a frame that correct() refused stay in it).
+  void begin_period() { report_ = {}; }
 
   /// The four points now, as a complete frame.
   const FeatureFrame<float>& estimate() const { return est_; }
@@ -227,18 +241,23 @@ class FramePredictor {
   // Within the gate of point i's prediction; a point whose prediction has
   // expired (hidden too long, or no frame for too long) is taken as measured.
   bool passes_gate(int i, const Vec2<float>& uv) const {
-    const int h = hidden_[static_cast<std::size_t>(i)];
-    if (params_.gate_px <= 0.0f || h > max_hidden_ || since_frame_ > max_bridge_) return true;
+    const auto s = static_cast<std::size_t>(i);
+    const int h = hidden_[s];
+    if (params_.gate_px <= 0.0f || h > max_hidden_ || since_frame_ > max_bridge_ ||
+        gated_run_[s] >= params_.max_gated_frames)
+      return true;
     const float r = params_.gate_px + params_.gate_growth_px_per_s * static_cast<float>(h) * dt_;
-    return (uv - est_.uv[static_cast<std::size_t>(i)]).squaredNorm() <= r * r;
+    return (uv - est_.uv[s]).squaredNorm() <= r * r;
   }
 
-  // kOk if every point is measured or predicted within its bound, and in front of the camera.
+  // kOk if every point is measured or predicted within its bound, and in
+  // front of the camera both as lifted and as moved from the frame's depths.
   Status usable(Status why) const {
     for (int i = 0; i < kNumPoints; ++i) {
       const auto s = static_cast<std::size_t>(i);
       if (hidden_[s] > max_hidden_) return Status::kFeatureLost;
-      if (!(lifted_[s](2) > 0.0f) || !all_finite(est_.uv[s])) return why == Status::kOk ? Status::kFeatureLost : why;
+      if (!(lifted_[s](2) > 0.0f) || !(est_.cP[s](2) > 0.0f) || !all_finite(est_.uv[s]))
+        return why == Status::kOk ? Status::kFeatureLost : why;
     }
     return Status::kOk;
   }
@@ -254,6 +273,7 @@ class FramePredictor {
   FeatureFrame<float> est_;
   std::array<Vec3<float>, kNumPoints> lifted_{};  ///< the points behind est_.uv, lifted with the depths [m]
   std::array<int, kNumPoints> hidden_{};          ///< periods since each point was last measured
+  std::array<int, kNumPoints> gated_run_{};       ///< frames in a row each point was gated
   int since_frame_ = 0;                           ///< periods since the last usable frame
   std::array<Entry, kHistory> history_{};
   int head_ = 0;

@@ -78,6 +78,7 @@ class MppiController {
     if (!configured_) return Status::kInvalidParameter;
     if (!initialized_) return Status::kNotInitialized;
     if (!predictor_.params().enabled) return servo(frame, v_c, executor, deadline);
+    predictor_.begin_period();
     if (const Status s = validate_tracked(frame); s != Status::kOk) return s;
     if constexpr (ModelUsesDepthEstimate<Model>::value)
       if (!depth_.valid()) return Status::kInvalidDepth;  // the prediction lifts with it
@@ -100,6 +101,7 @@ class MppiController {
     if (!configured_) return Status::kInvalidParameter;
     if (!initialized_) return Status::kNotInitialized;
     if (!predictor_.params().enabled) return why;
+    predictor_.begin_period();
     if constexpr (ModelUsesDepthEstimate<Model>::value)
       if (!depth_.valid()) return Status::kInvalidDepth;
     const Status s = predictor_.bridge(why);
