@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
 #include <vector>
@@ -63,6 +64,18 @@ double max_pixel_error(const FeatureFrame<float>& a, const FeatureFrame<float>& 
     e = std::max(e, static_cast<double>((a.uv[s] - b.uv[s]).norm()));
   }
   return e;
+}
+
+// Every float of a and b has the same bits.
+template <class M>
+bool same_bits(const M& a, const M& b) {
+  for (Eigen::Index i = 0; i < a.size(); ++i) {
+    std::uint32_t x = 0, y = 0;
+    std::memcpy(&x, a.data() + i, sizeof x);
+    std::memcpy(&y, b.data() + i, sizeof y);
+    if (x != y) return false;
+  }
+  return true;
 }
 
 Vec6<double> twist(double vx, double vy, double vz, double wx, double wy, double wz) {
@@ -141,11 +154,11 @@ TEST(FramePredictor, ACurrentCompleteFrameIsTheEstimateBitForBit) {
     ASSERT_EQ((p.begin_period(), p).correct(f, 0, w.depths()), Status::kOk);
     for (int i = 0; i < kNumPoints; ++i) {
       const auto s = static_cast<std::size_t>(i);
-      EXPECT_EQ(std::memcmp(p.estimate().uv[s].data(), f.uv[s].data(), sizeof(float) * 2), 0);
-      EXPECT_EQ(std::memcmp(p.estimate().cP[s].data(), f.cP[s].data(), sizeof(float) * 3), 0);
+      EXPECT_TRUE(same_bits(p.estimate().uv[s], f.uv[s]));
+      EXPECT_TRUE(same_bits(p.estimate().cP[s], f.cP[s]));
     }
-    EXPECT_EQ(std::memcmp(p.estimate().cMo.R.data(), f.cMo.R.data(), sizeof(float) * 9), 0);
-    EXPECT_EQ(std::memcmp(p.estimate().cMo.t.data(), f.cMo.t.data(), sizeof(float) * 3), 0);
+    EXPECT_TRUE(same_bits(p.estimate().cMo.R, f.cMo.R));
+    EXPECT_TRUE(same_bits(p.estimate().cMo.t, f.cMo.t));
     EXPECT_EQ(p.report().predicted_mask, 0u);
   }
 }

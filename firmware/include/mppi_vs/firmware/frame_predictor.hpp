@@ -81,7 +81,7 @@ class FramePredictor {
     params_ = p;
     cam_ = cam_hat;
     dt_ = dt;
-    dt_ns_ = static_cast<std::uint64_t>(dt * 1e9f + 0.5f);
+    dt_ns_ = static_cast<std::uint64_t>(dmath::detail::round_to_int(dt * 1e9f));  // dt <= 1 s: fits
     max_bridge_ = periods(p.max_bridge_s);
     max_hidden_ = periods(p.max_hidden_s);
     lift_with_estimate_ = lift_with_estimate;
@@ -211,7 +211,7 @@ class FramePredictor {
     std::array<float, kNumPoints> Z{};
   };
 
-  int periods(float s) const { return static_cast<int>(s / dt_ + 0.5f); }
+  int periods(float s) const { return dmath::detail::round_to_int(s / dt_); }  // <= 10 s / 0.1 ms
   static void saturating_increment(int& n) {
     if (n < (1 << 30)) ++n;
   }
