@@ -99,7 +99,9 @@ MPPI (defaults: --profile default):
                       uses s^2 for both; variance uses s for both (the reading
                       of the protocol page, docs/protocol.md)
   --vmax V --wmax W   bounds |v_i| <= V [m/s], |w_i| <= W [rad/s] of the clamp
-                      g(v) inside the dynamics (default none)
+                      g(v) inside the dynamics (default none), and of the
+                      scaling of every law, classical or MPPI's ancillary,
+                      where tighter than the Afma6's
   --zmax Z            MPPI-IBVS 3D constraint: penalize depths beyond Z [m]
   --visibility none|eq17|eq18
                       MPPI-PBVS visibility treatment (default none)

@@ -36,11 +36,19 @@ std::unique_ptr<HostController> make_controller(const TaskSpec& spec, const Visu
   p.l_case = spec.l_case;
   p.measured_depth = spec.measured_depth;
   p.cam_hat = cam_hat;
+  const TwistBounds bounds = law_twist_bounds(spec);
+  p.v_max = static_cast<float>(bounds.v_max);
+  p.w_max = static_cast<float>(bounds.w_max);
   switch (spec.scheme) {
     case Scheme::kClassicalIbvs: return make_classical<ClassicalIbvs<float>>(p, target, error);
     case Scheme::kClassical3dvs: return make_classical<Classical3dvs<float>>(p, target, error);
-    default: return make_classical<ClassicalPbvs<float>>(p, target, error);
+    case Scheme::kClassicalPbvs: return make_classical<ClassicalPbvs<float>>(p, target, error);
+    case Scheme::kMppiIbvs:
+    case Scheme::kMppi3dvs:
+    case Scheme::kMppiPbvs: break;  // is_mppi above
   }
+  if (error) *error = "unknown scheme";
+  return nullptr;
 }
 
 }  // namespace mppi_vs::sim

@@ -58,8 +58,13 @@ std::unique_ptr<HostController> make_mppi_controller(const TaskSpec& spec, const
   switch (spec.scheme) {
     case Scheme::kMppiIbvs: return detail::make_mppi_ibvs(spec, target, cam_hat, error);
     case Scheme::kMppi3dvs: return detail::make_mppi_3dvs(spec, target, cam_hat, error);
-    default: return detail::make_mppi_pbvs(spec, target, cam_hat, error);
+    case Scheme::kMppiPbvs: return detail::make_mppi_pbvs(spec, target, cam_hat, error);
+    case Scheme::kClassicalIbvs:
+    case Scheme::kClassical3dvs:
+    case Scheme::kClassicalPbvs: break;
   }
+  if (error) *error = "not an MPPI scheme";
+  return nullptr;
 }
 
 }  // namespace mppi_vs::sim

@@ -27,8 +27,10 @@ std::unique_ptr<HostController> make_mppi_pbvs(const TaskSpec& spec, const Visua
   switch (spec.mppi.visibility) {
     case mppi::PbvsVisibility::kEq17: return make<mppi::PbvsVisibility::kEq17>(spec, target, cam_hat, error);
     case mppi::PbvsVisibility::kEq18: return make<mppi::PbvsVisibility::kEq18>(spec, target, cam_hat, error);
-    default: return make<mppi::PbvsVisibility::kNone>(spec, target, cam_hat, error);
+    case mppi::PbvsVisibility::kNone: return make<mppi::PbvsVisibility::kNone>(spec, target, cam_hat, error);
   }
+  if (error) *error = "unknown MPPI-PBVS visibility treatment";
+  return nullptr;
 }
 
 }  // namespace mppi_vs::sim::detail

@@ -1,5 +1,7 @@
 #include "mppi_vs/sim/task.hpp"
 
+#include <cmath>
+
 namespace mppi_vs::sim {
 
 namespace {
@@ -55,8 +57,16 @@ double effective_lambda(const TaskSpec& spec) {
     case Scheme::kMppiIbvs: return mppi::kPaperLambdaIbvs;
     case Scheme::kMppi3dvs: return mppi::kPaperLambda3dvs;
     case Scheme::kMppiPbvs: return mppi::kPaperLambdaPbvs;
-    default: return 0.5;
+    case Scheme::kClassicalIbvs:
+    case Scheme::kClassical3dvs:
+    case Scheme::kClassicalPbvs: break;
   }
+  return 0.5;
+}
+
+TwistBounds law_twist_bounds(const TaskSpec& spec) {
+  return {std::fmin(afma6::kMaxTranslationSpeed<double>, spec.mppi.v_max),
+          std::fmin(afma6::kMaxRotationSpeed<double>, spec.mppi.w_max)};
 }
 
 }  // namespace mppi_vs::sim

@@ -207,6 +207,34 @@ TEST(AncillarySequence, StartsWithEachClassicalLawsCommand) {
   EXPECT_LT(gap(want), 1e-4);
 }
 
+TEST(AncillarySequence, IsScaledIntoTighterControlBounds) {
+  // g(v) bounds tighter than the Afma6's (|w_i| <= 0.05 rad/s): the core
+  // gives the law those bounds, so the sequence's first twist is C-IBVS's
+  // scaled into them, its direction kept. A clamp of the law's 0.2 / 0.7
+  // twist per component would turn it.
+  const FeatureFrame<float> f = test::frame_at(kStart);
+  ClassicalParams<float> cp;
+  cp.cam_hat = CameraIntrinsics<float>::paper();
+  cp.w_max = 0.05f;
+  ClassicalIbvs<float> c_ibvs;
+  Vec6<float> want;
+  ASSERT_EQ(c_ibvs.configure(cp, test::target_at(kGoal)), Status::kOk);
+  ASSERT_EQ(c_ibvs.reset(f), Status::kOk);
+  ASSERT_EQ(c_ibvs.step(f, want), Status::kOk);
+  ASSERT_EQ(want.tail<3>().cwiseAbs().maxCoeff(), 0.05f);  // the bound binds
+  MppiParams p;
+  p.set_bounds(1.0f, 0.05f);
+  static MppiCore<IbvsModel, kK, kT> core;
+  ASSERT_EQ(core.configure(p, ibvs_model()), Status::kOk);
+  float x0[IbvsModel::kStateDim];
+  std::array<float, kNumPoints> Z;
+  for (int i = 0; i < kNumPoints; ++i) Z[static_cast<std::size_t>(i)] = f.cP[static_cast<std::size_t>(i)](2);
+  core.model().make_state(f, Z, x0);
+  static float u[kT][6];
+  ancillary_within_bounds<kT>(core.model(), x0, core.params(), u);
+  for (int j = 0; j < 6; ++j) EXPECT_NEAR(u[0][j], want(j), 1e-4f * want.norm()) << j;
+}
+
 TEST(AncillarySequence, PbvsErrorDecaysAtTheGainsExponentialRate) {
   // C-PBVS in its own model: c*t_c' = c*R_c v = -gain c*t_c, so after n steps
   // of dt the translation is (1 - gain dt)^n of the start (Euler), unsaturated.

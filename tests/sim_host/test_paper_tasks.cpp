@@ -3,6 +3,10 @@
 // 155 deg rotation (camera retreat); C-PBVS converges on #113, #45 and #15.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
 #include "mppi_vs/sim/episode.hpp"
 #include "sim_test_support.hpp"
 
@@ -52,6 +56,27 @@ TEST(PaperTasks, CIbvsCase0HitsTheQ2LimitOnTask45) {
       break;
     }
   EXPECT_NEAR(t_stop, 0.66, 0.1);
+}
+
+TEST(PaperTasks, TighterTwistBoundsReachTheClassicalLaw) {
+  // --wmax 0.05 on task #45: C-IBVS's first twist, scaled into the Afma6's
+  // bounds, is limited by its translation (|v_i| = 0.2 m/s) with |w_i| up to
+  // 0.18 rad/s; with the tighter bound the rotation limits it instead, and the
+  // law scales into 0.05 rad/s and presses it.
+  TaskSpec t = task(Scheme::kClassicalIbvs, kTask45);
+  t.mppi.w_max = 0.05;
+  t.duration_s = 2.0;
+  std::vector<TrajectorySample> traj;
+  run_task(t, &traj);
+  ASSERT_FALSE(traj.empty());
+  float widest = 0.0f;
+  for (const auto& s : traj)
+    for (int j = 0; j < 6; ++j) {
+      const float a = std::abs(static_cast<float>(s.v_c(j)));
+      ASSERT_LE(a, j < 3 ? 0.2f : 0.05f) << "t=" << s.t << " component " << j;
+      if (j >= 3) widest = std::max(widest, a);
+    }
+  EXPECT_EQ(widest, 0.05f);
 }
 
 TEST(PaperTasks, CPbvsConvergesOnTasks113_45_15) {

@@ -8,6 +8,7 @@
 #include "mppi_vs/firmware/depth_estimator.hpp"
 #include "mppi_vs/firmware/feature_frame.hpp"
 #include "mppi_vs/firmware/saturation.hpp"
+#include "mppi_vs/model/afma6.hpp"
 #include "mppi_vs/model/interaction.hpp"
 #include "mppi_vs/model/pinv.hpp"
 
@@ -17,8 +18,8 @@ template <class T>
 struct ClassicalParams {
   T lambda = T(0.5);                                   ///< gain lambda_s [1/s]
   T dt = T(0.02);                                      ///< control period [s]
-  T v_max = T(0.2);                                    ///< twist bounds applied by scaling [m/s]
-  T w_max = T(0.7);                                    ///< [rad/s]
+  T v_max = afma6::kMaxTranslationSpeed<T>;            ///< twist bounds applied by scaling [m/s]
+  T w_max = afma6::kMaxRotationSpeed<T>;               ///< [rad/s]
   InteractionCase l_case = InteractionCase::kCurrent;  ///< IBVS only
   CameraIntrinsics<T> cam_hat;                         ///< the controller's estimate of the intrinsics (IBVS only)
   /// IBVS CASE #0 and #3: build L_hat with the frame's measured depths
@@ -129,14 +130,17 @@ class ClassicalIbvs : public ClassicalLawBase<T> {
       Z_star[i] = this->target_.cP[i](2);
       if (p.measured_depth) Z[i] = frame.cP[i](2);
     }
-    Mat<T, 2 * kNumPoints, 6> L;
+    // Every case, no default: a new one is a -Wswitch error until handled
+    // (validate_params refuses a value out of range; L is then zero).
+    Mat<T, 2 * kNumPoints, 6> L = Mat<T, 2 * kNumPoints, 6>::Zero();
     switch (p.l_case) {
       case InteractionCase::kCurrent: L = stacked_interaction_pixel(frame.uv, Z, p.cam_hat); break;
       case InteractionCase::kCurrentDesiredDepth: L = stacked_interaction_pixel(frame.uv, Z_star, p.cam_hat); break;
       case InteractionCase::kDesired: L = stacked_interaction_pixel(this->target_.uv, Z_star, p.cam_hat); break;
-      default:
+      case InteractionCase::kMean:
         L = T(0.5) * (stacked_interaction_pixel(frame.uv, Z, p.cam_hat) +
                       stacked_interaction_pixel(this->target_.uv, Z_star, p.cam_hat));
+        break;
     }
     Vec<T, 2 * kNumPoints> e;
     for (int i = 0; i < kNumPoints; ++i) e.template segment<2>(2 * i) = frame.uv[i] - this->target_.uv[i];

@@ -41,6 +41,16 @@ struct JointLimits {
   }
 };
 
+/// The twist bounds of the Afma6's velocity controller, which scales a camera
+/// twist into them (ViSP's realistic simulator; docs/afma6.md): translation
+/// [m/s], rotation [rad/s], and each joint's rate [m/s or rad/s].
+template <class T>
+inline constexpr T kMaxTranslationSpeed = T(0.2);
+template <class T>
+inline constexpr T kMaxRotationSpeed = T(0.7);
+template <class T>
+inline constexpr T kMaxJointRate = T(0.7);
+
 /// Coupling between the last two joints: q5' = q5 - kCoupling * q4.
 template <class T>
 inline constexpr T kCoupling = T(0.009091);

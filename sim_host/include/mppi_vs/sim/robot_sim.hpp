@@ -11,9 +11,9 @@
 namespace mppi_vs::sim {
 
 struct RobotSimParams {
-  double v_max = 0.2;     ///< twist saturation, translation [m/s]
-  double w_max = 0.7;     ///< twist saturation, rotation [rad/s]
-  double qdot_max = 0.7;  ///< joint-rate saturation [m/s or rad/s]
+  double v_max = afma6::kMaxTranslationSpeed<double>;  ///< twist saturation, translation [m/s]
+  double w_max = afma6::kMaxRotationSpeed<double>;     ///< twist saturation, rotation [rad/s]
+  double qdot_max = afma6::kMaxJointRate<double>;      ///< joint-rate saturation [m/s or rad/s]
   afma6::JointLimits<double> limits = afma6::JointLimits<double>::legacy();
   /// The joint controllers' response (--actuator-lag, --accel-max): the
   /// executed camera twist follows the saturated command with a first-order

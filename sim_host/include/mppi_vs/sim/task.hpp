@@ -131,4 +131,12 @@ struct TaskSpec {
 /// MPPI scheme's Table I temperature (mppi::kPaperLambda*, params.hpp).
 double effective_lambda(const TaskSpec& spec);
 
+/// The twist bounds a classical law scales its command into [m/s, rad/s]:
+/// the Afma6's, or --vmax / --wmax where tighter (MPPI's ancillary law gets
+/// the same from its core: mppi::bound_by).
+struct TwistBounds {
+  double v_max, w_max;
+};
+TwistBounds law_twist_bounds(const TaskSpec& spec);
+
 }  // namespace mppi_vs::sim

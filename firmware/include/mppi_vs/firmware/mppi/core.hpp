@@ -60,6 +60,7 @@ class MppiCore {
     configured_ = true;
     params_ = params;
     model_ = model;
+    if constexpr (ModelHasAncillary<Model>::value) bound_by(model_.ancillary, params);
     for (int l = 0; l < kLanes; ++l) {
       lane_sample_[l] = block_sample_of_lane<kLanes>(params.antithetic, l);
       sample_lane_[lane_sample_[l]] = l;

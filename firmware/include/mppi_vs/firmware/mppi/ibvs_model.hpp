@@ -89,8 +89,8 @@ struct IbvsModel {
       case InteractionCase::kCurrent: step_case<InteractionCase::kCurrent, L>(x, v, dt); break;
       case InteractionCase::kCurrentDesiredDepth: step_case<InteractionCase::kCurrentDesiredDepth, L>(x, v, dt); break;
       case InteractionCase::kDesired: step_case<InteractionCase::kDesired, L>(x, v, dt); break;
-      default: step_case<InteractionCase::kMean, L>(x, v, dt); break;
-    }
+      case InteractionCase::kMean: step_case<InteractionCase::kMean, L>(x, v, dt); break;
+    }  // every case, no default: a new one is a -Wswitch error until handled
     joints.step<kJoint0>(x, v, dt);
   }
 

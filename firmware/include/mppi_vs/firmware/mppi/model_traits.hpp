@@ -9,8 +9,10 @@
 //   template <int L> void cost_then_step(float (&x)[kStateDim][L], float (&q)[L],
 //                                        const float (&v)[6][L], float dt) const;
 // and optionally an ancillary sequence for the proposal groups (proposals.hpp),
-// the model's classical law rolled out in its own prediction from x0:
+// the model's classical law rolled out in its own prediction from x0, the
+// law itself a member whose twist bounds configure() tightens to g(v)'s:
 //   static constexpr bool kHasAncillary = true;
+//   AncillaryLaw ancillary;
 //   template <int T> void ancillary_sequence(const float (&x0)[kStateDim], float dt,
 //                                            float (&u)[T][6]) const;
 // and, for a model whose state takes the controller's depth estimate

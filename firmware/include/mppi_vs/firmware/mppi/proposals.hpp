@@ -25,6 +25,7 @@
 #include "mppi_vs/firmware/mppi/params.hpp"
 #include "mppi_vs/firmware/mppi/weights.hpp"
 #include "mppi_vs/firmware/saturation.hpp"
+#include "mppi_vs/model/afma6.hpp"
 #include "mppi_vs/model/lane_math.hpp"
 
 namespace mppi_vs::mppi {
@@ -33,8 +34,10 @@ namespace mppi_vs::mppi {
 /// -gain x [m/s, rad/s] for the law's least-squares step x (pinv(L) e, or
 /// the PBVS error), scaled into the robot's bounds.
 struct AncillaryLaw {
-  float gain = 0.5f;                 ///< lambda_s [1/s], Test 6's
-  float v_max = 0.2f, w_max = 0.7f;  ///< [m/s], [rad/s]: the Afma6's twist bounds
+  float gain = 0.5f;  ///< lambda_s [1/s], Test 6's
+  /// [m/s], [rad/s]: the Afma6's; a controller with tighter g(v) bounds
+  /// sets those, or the clamp turns the law's twist.
+  float v_max = afma6::kMaxTranslationSpeed<float>, w_max = afma6::kMaxRotationSpeed<float>;
   void command(const float (&x)[6], float (&v)[6][1]) const {
     Vec6<float> tw;
     for (int c = 0; c < 6; ++c) tw(c) = -gain * x[c];
@@ -42,6 +45,20 @@ struct AncillaryLaw {
     for (int c = 0; c < 6; ++c) v[c][0] = tw(c);
   }
 };
+
+/// The law's twist bounds tightened to the g(v) bounds of p, where those are
+/// tighter: the smallest |u_min|, u_max of the translation and of the
+/// rotation components. The law then scales its twist into the bounds the
+/// rollouts clamp to, so the clamp never turns it (nor does the rollout of
+/// the law leave the sequence it returns).
+inline void bound_by(AncillaryLaw& law, const MppiParams& p) {
+  for (int j = 0; j < 6; ++j) {
+    float& bound = j < 3 ? law.v_max : law.w_max;
+    const float lo = -p.u_min(j), hi = p.u_max(j);
+    if (lo < bound) bound = lo;
+    if (hi < bound) bound = hi;
+  }
+}
 
 /// Rolls a model's law out in the model: u[t] = law(x_t), x_t+1 = step(x_t,
 /// u[t]); law(x, v) returns false (v zero) where it cannot command, and the
