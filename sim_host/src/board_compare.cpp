@@ -31,11 +31,13 @@ bool same_bits(const Vec6<double>& a, const Vec6<double>& b) {
   return true;
 }
 
-// The summary less the fields that time the controller.
+// The summary less the fields that time the controller, and the weights'
+// temperature, which the board does not report.
 nlohmann::json untimed_summary(const TaskSpec& spec, const EpisodeResult& r) {
   nlohmann::json j = nlohmann::json::parse(summary_json(spec, r));
   j.erase("max_compute_ms");
   j.erase("board");
+  j.erase("temperature");
   return j;
 }
 }  // namespace
@@ -58,7 +60,7 @@ std::string compare_with_host(const std::vector<TrajectorySample>& board, const 
   const nlohmann::json b = untimed_summary(spec, board_result), h = untimed_summary(host_spec, host_result);
   if (b != h) return "MISMATCH in the summary: board " + b.dump() + "; host " + h.dump();
   return "IDENTICAL: " + std::to_string(n) +
-         " periods, every command's bits and status, and the summary less its timing fields";
+         " periods, every command's bits and status, and the summary less its timing and temperature fields";
 }
 
 }  // namespace mppi_vs::sim

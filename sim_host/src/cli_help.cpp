@@ -159,7 +159,8 @@ The board in the loop (docs/targets.md):
                       every bad frame)
   --compare-host      with --board, also run the episode on the host: every
                       period's command bits and status and the summary (less
-                      its timing fields) must be identical; prints IDENTICAL,
+                      its timing fields and the temperature) must be
+                      identical; prints IDENTICAL,
                       or the first differing period and exits with 1
 
 Output:
@@ -167,7 +168,11 @@ Output:
   --summary-json FILE write the JSON summary to FILE ('-': stdout, default)
   --help              this text
 
-Summary fields: converged, convergence_time_s (first time the error is below
+Summary fields: lambda (a classical law's gain; MPPI's control-cost
+temperature, R = lambda/2 inv(Sigma)), MPPI's temperature (adaptive: whether
+the weights' temperature is chosen each period for --ess-target, else it is
+lambda; min, median, max: the one used over the periods whose status was
+ok, host only), converged, convergence_time_s (first time the error is below
 0.6 px for IBVS, 3 mm for 3DVS and PBVS; null if never), r_lm, p_out, r_jl
 (0/1, the paper's exclusive outcome classes: p_out if a point left the image,
 the robot then stops; else success if the final pose meets the R_LM test

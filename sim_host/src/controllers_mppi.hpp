@@ -30,6 +30,7 @@ struct MppiHostController final : HostController {
   void observe_applied_twist(const Vec6<float>& v) override { law.observe_applied_twist(v); }
   Status observe_joints(const afma6::Joints<double>& q) override { return law.observe_joints(q); }
   double effective_samples() const override { return static_cast<double>(law.core().stats().effective_samples); }
+  double temperature() const override { return static_cast<double>(law.core().stats().lambda); }
 };
 
 /// The core's parameters of a task (its MPPI spec and period).

@@ -135,6 +135,7 @@ class ControllerSide {
   /// The twist the robot executed over the period [m/s, rad/s].
   virtual void report_applied(const Vec6<float>& v) = 0;
   virtual double effective_samples() const = 0;
+  virtual double temperature() const = 0;
   /// The line faults, for a side that has a line.
   virtual std::optional<LinkFaultCounts> link_faults() const { return std::nullopt; }
 };
@@ -153,6 +154,7 @@ class HostSide final : public ControllerSide {
   }
   void report_applied(const Vec6<float>& v) override { actuator_.report_applied(v); }
   double effective_samples() const override { return controller_->effective_samples(); }
+  double temperature() const override { return controller_->temperature(); }
 
  private:
   std::unique_ptr<HostController> controller_;
@@ -182,6 +184,7 @@ class BoardSide final : public ControllerSide {
   }
   void report_applied(const Vec6<float>& v) override { applied_ = v; }
   double effective_samples() const override { return std::numeric_limits<double>::quiet_NaN(); }
+  double temperature() const override { return std::numeric_limits<double>::quiet_NaN(); }
   std::optional<LinkFaultCounts> link_faults() const override {
     if (!faulty_) return std::nullopt;
     return link_->link_faults();
@@ -261,6 +264,13 @@ EpisodeResult::BoardTiming board_timing(std::vector<std::uint64_t> ns, int overr
   return b;
 }
 
+// The smallest, median (the lower one of an even count) and largest of x.
+std::optional<EpisodeResult::TemperatureRange> range_of(std::vector<double> x) {
+  if (x.empty()) return std::nullopt;
+  std::sort(x.begin(), x.end());
+  return EpisodeResult::TemperatureRange{x.front(), x[(x.size() - 1) / 2], x.back()};
+}
+
 }  // namespace
 
 std::optional<EpisodeResult> run_episode(const TaskSpec& spec, std::vector<TrajectorySample>* trajectory,
@@ -275,6 +285,7 @@ std::optional<EpisodeResult> run_episode(const TaskSpec& spec, const ControllerF
   EpisodeResult r;
   std::vector<std::uint64_t> step_ns;  // --board: the board's compute time of each period that ran a step
   int overruns = 0;
+  std::vector<double> temperatures;  // MPPI on the host: each ok period's
   const int n_steps = static_cast<int>(std::lround(spec.duration_s / spec.dt));
   const double threshold = convergence_threshold(spec.scheme);
   FaultInjector faults(spec.faults, spec.seed);
@@ -309,6 +320,8 @@ std::optional<EpisodeResult> run_episode(const TaskSpec& spec, const ControllerF
     if (!ticked) return std::nullopt;
     const LoopTick<float>& tick = *ticked;
     if (tick.compute_ns > 0) step_ns.push_back(tick.compute_ns);
+    if (tick.status == Status::kOk && std::isfinite(w.side->temperature()))
+      temperatures.push_back(w.side->temperature());
     overruns += tick.status == Status::kDeadlineOverrun;
     const Vec6<double> v_c = tick.command.cast<double>();
     note_command(v_c, tick.status, r);
@@ -330,6 +343,7 @@ std::optional<EpisodeResult> run_episode(const TaskSpec& spec, const ControllerF
     }
   }
   score_final_pose(w.robot.camera_pose(), spec.oMc_desired, r);
+  r.temperature = range_of(std::move(temperatures));
   if (!spec.board_image.empty()) {
     r.board = board_timing(std::move(step_ns), overruns);
     r.board->link = w.side->link_faults();

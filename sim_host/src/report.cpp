@@ -60,6 +60,16 @@ std::string summary_json(const TaskSpec& spec, const EpisodeResult& r) {
   if (is_image_based(spec.scheme)) j["case"] = static_cast<int>(spec.l_case);
   j["lambda"] = to_9_digits(effective_lambda(spec));
   if (is_mppi(spec.scheme)) {
+    // lambda sets the control cost R; the weights' temperature is lambda
+    // itself, or chosen each period for the ESS target (--ess-target).
+    nlohmann::ordered_json t;
+    t["adaptive"] = spec.mppi.ess_fraction > 0.0;
+    if (r.temperature) {
+      t["min"] = to_9_digits(r.temperature->min);
+      t["median"] = to_9_digits(r.temperature->median);
+      t["max"] = to_9_digits(r.temperature->max);
+    }
+    j["temperature"] = t;
     j["samples"] = spec.mppi.samples;
     j["horizon"] = spec.mppi.horizon;
     j["threads"] = spec.mppi.threads;

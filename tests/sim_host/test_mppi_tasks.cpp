@@ -53,6 +53,25 @@ TEST(MppiTasks, ControlBoundsHoldOnEveryStep) {
   }
 }
 
+TEST(MppiTasks, TheTemperatureUsedIsReportedFixedOrAdaptive) {
+  // The paper profile weighs with lambda itself (Table I's 100); the default
+  // one chooses the temperature each period for its ESS target, so it moves,
+  // inside [lambda_min, lambda_max].
+  TaskSpec t = mppi_task(Scheme::kMppiIbvs, kTask45, 32, 20, 1.0);
+  const EpisodeResult fixed = run_task(t);
+  ASSERT_TRUE(fixed.temperature.has_value());
+  EXPECT_EQ(fixed.temperature->min, 100.0);
+  EXPECT_EQ(fixed.temperature->max, 100.0);
+  apply_profile(Profile::kDefault, t.mppi);
+  const EpisodeResult adaptive = run_task(t);
+  ASSERT_TRUE(adaptive.temperature.has_value());
+  EXPECT_LT(adaptive.temperature->min, adaptive.temperature->max);
+  EXPECT_LE(adaptive.temperature->min, adaptive.temperature->median);
+  EXPECT_LE(adaptive.temperature->median, adaptive.temperature->max);
+  EXPECT_GE(adaptive.temperature->min, static_cast<double>(static_cast<float>(t.mppi.lambda_min)));
+  EXPECT_LE(adaptive.temperature->max, static_cast<double>(static_cast<float>(t.mppi.lambda_max)));
+}
+
 TEST(MppiTasks, UnconstrainedPbvsLosesAPointWhereEq17KeepsThem) {
   TaskSpec none = mppi_task(Scheme::kMppiPbvs, kTask15, 2000, 175, 8.0);
   const EpisodeResult lost = run_task(none);

@@ -1,6 +1,7 @@
 // The firmware controllers behind one host-side interface, built from a task.
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -33,6 +34,9 @@ struct HostController {
   virtual Status observe_joints(const afma6::Joints<double>& /*q*/) { return Status::kOk; }
   /// MPPI only: effective sample size of the last step (0 otherwise).
   virtual double effective_samples() const { return 0.0; }
+  /// MPPI only: the temperature of the last step's weights (adaptive: the
+  /// one that met the ESS target); NaN otherwise.
+  virtual double temperature() const { return std::numeric_limits<double>::quiet_NaN(); }
 };
 
 /// The controller of a task, or nullptr with the reason in error.

@@ -90,6 +90,12 @@ struct EpisodeResult {
     std::optional<LinkFaultCounts> link;  ///< with line faults
   };
   std::optional<BoardTiming> board;
+  /// MPPI on the host: the weights' temperature over the periods whose
+  /// status was ok (fixed, or chosen each period for the ESS target).
+  struct TemperatureRange {
+    double min = 0.0, median = 0.0, max = 0.0;
+  };
+  std::optional<TemperatureRange> temperature;
 };
 
 /// Convergence rule: |e| < 0.6 px on the 8 pixel errors (IBVS), |e| < 3 mm on
