@@ -11,7 +11,7 @@ enum class Status : std::uint8_t {
   kOk = 0,
   kNotInitialized,      ///< step() before reset()
   kInvalidParameter,    ///< parameters out of range (lambda <= 0, bounds, ...)
-  kNonFiniteInput,      ///< NaN or infinity in the feature frame
+  kNonFiniteInput,      ///< NaN or infinity in an input: the frame, the joints, the state or a command
   kInvalidDepth,        ///< a depth is not positive
   kFeatureLost,         ///< a point is not tracked (visibility mask)
   kSingular,            ///< the interaction matrix lost rank

@@ -52,7 +52,7 @@ struct MppiSpec {
   bool joint_limit_term = true;
   double joint_margin = 0.02;
   /// MPPI-3DVS and MPPI-PBVS eq. 18: the image term on the predicted points
-  /// (mppi::add_image_term), which the paper's schemes do not have.
+  /// (mppi::ImageTerm, mppi/dvs3d_model.hpp), which the paper's schemes do not have.
   bool image_term = true;
   mppi::Smoothing smoothing = mppi::Smoothing::kSavitzkyGolay9;  ///< default: smoothed (smoothing.hpp)
   /// Adaptive temperature (mppi/temperature.hpp): target ESS share, 0 = off.
