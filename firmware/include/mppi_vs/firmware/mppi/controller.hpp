@@ -10,7 +10,6 @@
 #include "mppi_vs/firmware/frame_predictor.hpp"
 #include "mppi_vs/firmware/mppi/core.hpp"
 #include "mppi_vs/firmware/mppi/model_traits.hpp"
-#include "mppi_vs/model/afma6.hpp"
 
 namespace mppi_vs::mppi {
 
@@ -125,8 +124,10 @@ class MppiController {
   /// The joints q [m, rad] the encoders read this period, before step(), for
   /// a model with a joint-limit term (model_traits.hpp; its status, e.g.
   /// kJointOutOfRange, refuses the next step); kOk for a model without one,
-  /// so that one control loop serves every scheme.
-  Status observe_joints(const afma6::Joints<double>& q) {
+  /// so that one control loop serves every scheme. The joints' type is the
+  /// model's (the robot is named there, not here).
+  template <class Joints>
+  Status observe_joints(const Joints& q) {
     if constexpr (ModelHasJointTerm<Model>::value) {
       return core_.model_inputs().observe_joints(q);
     } else {
