@@ -66,16 +66,32 @@ def counts(recs):
             "dw": max((x.get("max_dw", 0.0) for x in fp), default=0.0)}
 
 
+def pose_ids(folder, ctrl):
+    ids = set()
+    for path in folder.glob(f"*-{ctrl}-*.jsonl"):
+        ids.update(r["pose"] for r in load(path))
+    return ids
+
+
+def describe(ids):
+    # "1-40" for a contiguous range, else the count.
+    lo, hi = min(ids), max(ids)
+    return f"{lo}-{hi}" if len(ids) == hi - lo + 1 else f"{len(ids)} of them"
+
+
 def main(folder, poses):
     folder = Path(folder)
     out, violations, checks = [], [], []
+    ids = {ctrl: pose_ids(folder, ctrl) for ctrl, _, _ in CONTROLLERS}
+    every = set().union(*ids.values())
     for ctrl, name, bounds in CONTROLLERS:
         base_path = folder / f"none-{ctrl}-on.jsonl"
         if not base_path.exists():
             continue
         base = load(base_path)
         base_t, base_c = median_time(base), counts(base)
-        out.append(f"## {name}\n")
+        subset = f", poses {describe(ids[ctrl])} only" if ids[ctrl] != every else ""
+        out.append(f"## {name}{subset}\n")
         out.append("| fault | variant | n | N_success | R_LM / P_out / R_JL | median conv. [s] (none: "
                    f"{base_t:.2f}) | faulted periods by cause | late / bridged / hidden-point periods | gated points "
                    "| zero commands bridged | max change dv / dw [m/s, rad/s] | all finite, in bounds |")
