@@ -21,6 +21,8 @@ FAULTS = [
     ("drop30", "`--drop-rate 0.3`: 30 % of the frames lost"),
     ("hide1s", "`--occlude 1 5 1`: point 1 hidden for 1 s from t = 5 s"),
     ("hide3s", "`--occlude 1 5 3`: point 1 hidden for 3 s"),
+    ("hide3s-early", "`--occlude 1 1 3`: point 1 hidden for 3 s from t = 1 s, during the approach "
+     "(MPPI-PBVS converges before 5 s)"),
     ("hide2pts1s", "`--occlude 12 5 1`: points 1 and 2 hidden for 1 s"),
     ("burst5px", "`--noise-burst 5 2 5`: +-5 px on every pixel for 2 s from t = 5 s"),
     ("lag50", "`--actuator-lag 0.05`: the robot follows the command with a 50 ms lag"),
