@@ -326,7 +326,7 @@ class MppiCore {
       // exact fixed-point addition per block. The products run across the
       // lanes; the six sums run side by side as scalar chains (written as
       // one loop over the lanes per component, GCC transposed the products
-      // with shuffles, 1.5x the time).
+      // with shuffles: slower, bench/RESULTS.md).
       alignas(64) float product[6][kLanes];
       for (int j = 0; j < 6; ++j)
         for (int l = 0; l < kLanes; ++l) product[j][l] = weight[l] * du[j][l];

@@ -167,8 +167,8 @@ struct IbvsModel {
       float* xv = x[2 * i + 1];
       float* xz = x[2 * kNumPoints + i];
       // Copies of the L(s*) rows: read through pointers, the compiler could not rule out that
-      // the state writes alias them, and left the kDesired and kMean kernels scalar (a CASE #3 step
-      // took 2.2x as long).
+      // the state writes alias them, and left the kDesired and kMean kernels scalar
+      // (bench/RESULTS.md).
       float lu[6], lv[6];
       for (int c = 0; c < 6; ++c) {
         lu[c] = l_star[2 * i][c];

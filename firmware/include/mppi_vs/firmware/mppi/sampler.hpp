@@ -39,8 +39,8 @@ void seed_block_streams(const MppiParams& p, std::uint64_t step, int b, Gaussian
 /// second sample mirrors the first. Only the first sample of a pair draws
 /// from its stream, so the pairs cost half the draws.
 // Forced inline on SIMD targets (lane_math.hpp): called out of line, the
-// rollout's noise and controls lose their fusion with the lane loops (the
-// 2000 x 175 step took 1.4x as long).
+// rollout's noise and controls lose their fusion with the lane loops
+// (measured in bench/RESULTS.md).
 template <int L>
 MPPI_VS_LANE_INLINE void draw_block_noise(const MppiParams& p, const GroupLayout& layout, const float (&sigma)[6],
                                           GaussianLanes<L>& g, int b, float (&du)[6][L]) {
@@ -86,7 +86,7 @@ MPPI_VS_LANE_INLINE void draw_block_controls(const MppiParams& p, const GroupLay
   const float k_quad = 0.5f * (1.0f - 1.0f / p.nu);
   // The six components' constants in local arrays and the lanes in the outer
   // loop: written with the components outside, GCC unrolled the lanes and
-  // vectorized across the components with shuffles (5x the instructions).
+  // vectorized across the components with shuffles (bench/RESULTS.md).
   float u[6], lo[6], hi[6];
   for (int j = 0; j < 6; ++j) {
     u[j] = mean[j];
